@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(Quad_domains VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUAD_DOMAINS_BUILD_TOOL "Build the quad_domains command-line tool" ON)
+option(QUAD_DOMAINS_BUILD_EXAMPLES "Build the examples" ON)
+option(QUAD_DOMAINS_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+
+# CTest first: CGAL declares BUILD_TESTING OFF otherwise.
+include(CTest)
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.74 REQUIRED)
+
+set(QUAD_DOMAINS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
+    CACHE PATH "Folder of the shared meshes (quad/, tri/); tests skip when absent, unless CI=true")
+
+add_library(Quad_domains INTERFACE)
+add_library(Quad_domains::Quad_domains ALIAS Quad_domains)
+target_include_directories(Quad_domains INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(Quad_domains INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_features(Quad_domains INTERFACE cxx_std_17)
+
+if(QUAD_DOMAINS_BUILD_TOOL)
+  add_subdirectory(src)
+endif()
+if(QUAD_DOMAINS_BUILD_EXAMPLES)
+  add_subdirectory(examples/Quad_domains)
+endif()
+if(QUAD_DOMAINS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Quad_domains)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(test/Quad_domains)
+endif()

@@ -1,0 +1,35 @@
+# The two commands of the README: `make demo` and `make test`.
+JOBS ?= 2
+RELEASE_DIR := build/release
+DEBUG_DIR := build/debug
+CMAKE_FLAGS ?=
+
+.PHONY: deps demo test build-release build-debug test-release test-debug bench clean
+
+deps:
+	@bash scripts/install_deps.sh
+
+build-release: deps
+	cmake -S . -B $(RELEASE_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(RELEASE_DIR) -j $(JOBS)
+
+build-debug: deps
+	cmake -S . -B $(DEBUG_DIR) -DCMAKE_BUILD_TYPE=Debug $(CMAKE_FLAGS)
+	cmake --build $(DEBUG_DIR) -j $(JOBS)
+
+demo: build-release
+	$(RELEASE_DIR)/src/quad_domains demo -o out/demo
+
+test-release: build-release
+	cd $(RELEASE_DIR) && ctest --output-on-failure -j $(JOBS)
+
+test-debug: build-debug
+	cd $(DEBUG_DIR) && ctest --output-on-failure -j $(JOBS)
+
+test: test-release test-debug
+
+bench: build-release
+	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_extraction
+
+clean:
+	rm -rf build out

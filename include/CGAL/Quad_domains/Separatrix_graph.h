@@ -1,0 +1,449 @@
+// The graph of separatrices of a quad mesh (Sec. 3.1, 3.8): nodes are singular vertices and
+// crossings, arcs are the pieces of separatrices between nodes, and the ports of every node are
+// kept in counter-clockwise order (a rotation system). Patches are the faces of the graph on
+// the surface.
+#ifndef CGAL_QUAD_DOMAINS_SEPARATRIX_GRAPH_H
+#define CGAL_QUAD_DOMAINS_SEPARATRIX_GRAPH_H
+
+#include <CGAL/Quad_domains/internal/Mesh_indices.h>
+#include <CGAL/Quad_domains/internal/Mesh_topology.h>
+
+#include <CGAL/assertions.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <cstddef>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+
+/// What a node of the separatrix graph is.
+enum class Node_kind {
+  singular, ///< an irregular vertex of the mesh (Sec. 3.8)
+  crossing, ///< a regular vertex where two separatrix passages cross
+  boundary  ///< a regular boundary vertex where a separatrix ends, or the anchor of a boundary loop without nodes
+};
+
+/// The graph of separatrices of a quad mesh.
+///
+/// Nodes and arcs form a `boost::adjacency_list` (`graph()`); each arc keeps its chain of mesh
+/// halfedges, oriented from its source node to its target node. Both ends of every arc are
+/// *darts*: dart `2a` leaves arc `a`'s source node along the arc, dart `2a + 1` leaves its
+/// target node backwards. Around each node the darts are listed counter-clockwise, seen with the
+/// mesh's orientation (`rotation()`); the same order as `boost::graph_traits` edges is
+/// `planar_embedding()`, a model of Boost.Graph's `PlanarEmbedding`.
+///
+/// The graph is built from the separatrices given as halfedge chains, each from a port (an
+/// outgoing halfedge of a singular vertex) to a port or to the boundary; the chains must obey
+/// R1-R3 of DESIGN.md (no shared edge, regular interior vertices, at most two straight passages
+/// per vertex). `extract_separatrix_graph()` traces the chains of an input mesh.
+template <class PolygonMesh>
+class Separatrix_graph
+{
+  typedef boost::graph_traits<PolygonMesh> GT;
+
+public:
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef std::vector<halfedge_descriptor> Halfedge_chain;
+
+  static constexpr std::size_t none = std::size_t(-1);
+
+  struct Node
+  {
+    vertex_descriptor vertex;
+    Node_kind kind;
+    std::size_t valence; ///< number of mesh edges at the vertex
+  };
+
+  struct Arc
+  {
+    Halfedge_chain halfedges; ///< from `source_node` to `target_node`
+    std::size_t source_node = none;
+    std::size_t target_node = none;
+    std::size_t separatrix = none;
+    std::size_t index = none; ///< position in `arc()` order; the edge index of the graph
+  };
+
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, Node, Arc> Graph;
+  typedef typename boost::graph_traits<Graph>::vertex_descriptor node_descriptor;
+  typedef typename boost::graph_traits<Graph>::edge_descriptor arc_descriptor;
+
+  struct Separatrix
+  {
+    Halfedge_chain halfedges;      ///< port to port (or port to boundary)
+    std::vector<std::size_t> arcs; ///< in chain order
+    bool on_boundary = false;      ///< every edge is a boundary edge
+    bool on_crease = false;        ///< every edge is marked in the crease map (Sec. 3.7)
+  };
+
+  struct Patch
+  {
+    std::size_t faces = 0;
+    std::vector<std::vector<std::size_t>> boundary; ///< loops of darts, the patch on their left
+    std::size_t corners = 0;          ///< node corners met along the boundary
+    long euler_characteristic = 0;    ///< of the patch cut open along the separatrices
+    std::size_t singular_inside = 0;  ///< singular vertices not on the patch boundary
+    bool is_disk() const { return euler_characteristic == 1 && boundary.size() == 1; }
+    /// A topological rectangle: a disk with four corners and no singularity inside.
+    bool is_rectangle() const { return is_disk() && corners == 4 && singular_inside == 0; }
+  };
+
+  typedef std::vector<std::vector<arc_descriptor>> Embedding_storage;
+  typedef boost::iterator_property_map<typename Embedding_storage::const_iterator,
+                                       typename boost::property_map<Graph, boost::vertex_index_t>::const_type>
+      Planar_embedding;
+
+  template <class EdgeIsConstrainedMap>
+  Separatrix_graph(const PolygonMesh& mesh, std::vector<Halfedge_chain> separatrices, EdgeIsConstrainedMap ecm)
+    : mesh_(mesh), index_(mesh)
+  {
+    build(std::move(separatrices), ecm);
+  }
+
+  Separatrix_graph(const PolygonMesh& mesh, std::vector<Halfedge_chain> separatrices)
+    : Separatrix_graph(mesh, std::move(separatrices), CGAL::Static_boolean_property_map<edge_descriptor, false>())
+  {}
+
+  // The graph refers to the mesh and to index vectors of its own: copying would be a trap.
+  Separatrix_graph(const Separatrix_graph&) = delete;
+  Separatrix_graph& operator=(const Separatrix_graph&) = delete;
+  Separatrix_graph(Separatrix_graph&&) = default;
+
+  const PolygonMesh& mesh() const { return mesh_; }
+  const Graph& graph() const { return graph_; }
+  const internal::Mesh_indices<PolygonMesh>& indices() const { return index_; }
+
+  // ---- nodes
+  std::size_t number_of_nodes() const { return num_vertices(graph_); }
+  const Node& node(std::size_t n) const { return graph_[node_descriptor(n)]; }
+  /// The node at mesh vertex `v`, or `none`.
+  std::size_t node_of_vertex(vertex_descriptor v) const { return node_of_vertex_[index_(v)]; }
+  bool is_singular(vertex_descriptor v) const { return irregular_[index_(v)] != 0; }
+  std::size_t number_of_singular_nodes() const { return count_nodes(Node_kind::singular); }
+  std::size_t number_of_crossings() const { return count_nodes(Node_kind::crossing); }
+  /// Singular nodes by valence.
+  std::map<std::size_t, std::size_t> singular_valences() const
+  {
+    std::map<std::size_t, std::size_t> m;
+    for(std::size_t n = 0; n < number_of_nodes(); ++n)
+      if(node(n).kind == Node_kind::singular) ++m[node(n).valence];
+    return m;
+  }
+
+  // ---- arcs and separatrices
+  std::size_t number_of_arcs() const { return arcs_.size(); }
+  arc_descriptor arc_descriptor_of(std::size_t a) const { return arcs_[a]; }
+  const Arc& arc(std::size_t a) const { return graph_[arcs_[a]]; }
+  std::size_t number_of_separatrices() const { return separatrices_.size(); }
+  const Separatrix& separatrix(std::size_t s) const { return separatrices_[s]; }
+  const std::vector<Separatrix>& separatrices() const { return separatrices_; }
+  /// Total number of mesh edges on separatrices.
+  std::size_t total_separatrix_length() const
+  {
+    std::size_t n = 0;
+    for(const Separatrix& s : separatrices_) n += s.halfedges.size();
+    return n;
+  }
+  /// The separatrix through the edge of `h`, or `none`.
+  std::size_t separatrix_of_halfedge(halfedge_descriptor h) const { return halfedge_separatrix_[index_(h)]; }
+  std::size_t arc_of_halfedge(halfedge_descriptor h) const { return halfedge_arc_[index_(h)]; }
+
+  // ---- darts and the rotation system
+  static std::size_t arc_of_dart(std::size_t d) { return d / 2; }
+  static std::size_t opposite_dart(std::size_t d) { return d ^ 1; }
+  static bool is_forward_dart(std::size_t d) { return (d & 1) == 0; }
+  std::size_t number_of_darts() const { return 2 * arcs_.size(); }
+  std::size_t dart_origin(std::size_t d) const
+  {
+    return is_forward_dart(d) ? arc(d / 2).source_node : arc(d / 2).target_node;
+  }
+  std::size_t dart_target(std::size_t d) const { return dart_origin(opposite_dart(d)); }
+  /// The mesh halfedge leaving the dart's origin along the dart.
+  halfedge_descriptor dart_halfedge(std::size_t d) const
+  {
+    const Halfedge_chain& c = arc(d / 2).halfedges;
+    return is_forward_dart(d) ? c.front() : opposite(c.back(), mesh_);
+  }
+  /// The dart that leaves along `h`, or `none`.
+  std::size_t dart_of_halfedge(halfedge_descriptor h) const { return halfedge_dart_[index_(h)]; }
+  /// The darts around node `n`, counter-clockwise.
+  const std::vector<std::size_t>& rotation(std::size_t n) const { return rotation_[n]; }
+  std::size_t position_in_rotation(std::size_t d) const { return rotation_position_[d]; }
+  /// The next dart along the boundary of the face on the left of `d`.
+  std::size_t next_dart_in_face(std::size_t d) const
+  {
+    const std::size_t r = opposite_dart(d);
+    const std::vector<std::size_t>& rot = rotation_[dart_origin(r)];
+    return rot[(rotation_position_[r] + rot.size() - 1) % rot.size()];
+  }
+  /// The patch on the left of `d` (`none` for the outer side of a boundary arc).
+  std::size_t dart_left_patch(std::size_t d) const
+  {
+    const halfedge_descriptor h = dart_halfedge(d);
+    return is_border(h, mesh_) ? none : patch_of_face(face(h, mesh_));
+  }
+  /// The rotation system as a Boost `PlanarEmbedding`: the arcs around each node, counter-clockwise.
+  /// (`boost::planar_face_traversal` assumes no self-loop; split them first where there are some.)
+  Planar_embedding planar_embedding() const
+  {
+    return Planar_embedding(embedding_.begin(), get(boost::vertex_index, graph_));
+  }
+  /// Edge index map for `boost::planar_face_traversal`.
+  typename boost::property_map<Graph, std::size_t Arc::*>::const_type arc_index_map() const
+  {
+    return get(&Arc::index, graph_);
+  }
+
+  // ---- patches
+  std::size_t number_of_patches() const { return patches_.size(); }
+  const Patch& patch(std::size_t p) const { return patches_[p]; }
+  std::size_t patch_of_face(face_descriptor f) const { return face_patch_[index_(f)]; }
+  std::size_t number_of_rectangular_patches() const
+  {
+    std::size_t n = 0;
+    for(const Patch& p : patches_) n += p.is_rectangle() ? 1 : 0;
+    return n;
+  }
+
+  // ---- the surface
+  std::size_t genus() const { return std::size_t(topology_.genus); }
+  std::size_t number_of_components() const { return topology_.components; }
+  std::size_t number_of_boundary_loops() const { return topology_.boundary_loops; }
+  /// The fewest patches a layout with these singularities can have on a closed mesh:
+  /// S - 2c + 2g, from P = X + S - 2c + 2g.
+  long patch_floor() const
+  {
+    return long(number_of_singular_nodes()) - 2 * long(topology_.components) + 2 * topology_.genus;
+  }
+
+private:
+  std::size_t count_nodes(Node_kind k) const
+  {
+    std::size_t c = 0;
+    for(std::size_t n = 0; n < number_of_nodes(); ++n) c += node(n).kind == k ? 1 : 0;
+    return c;
+  }
+
+  bool is_cut(halfedge_descriptor h) const
+  {
+    return halfedge_separatrix_[index_(h)] != none || is_border_edge(h, mesh_);
+  }
+
+  template <class EdgeIsConstrainedMap>
+  void build(std::vector<Halfedge_chain> chains, EdgeIsConstrainedMap ecm);
+  void build_nodes(const std::vector<Halfedge_chain>& chains);
+  void build_arcs(const std::vector<Halfedge_chain>& chains);
+  void build_rotation();
+  void build_patches();
+
+  const PolygonMesh& mesh_;
+  internal::Mesh_indices<PolygonMesh> index_;
+  internal::Mesh_topology topology_;
+  Graph graph_;
+  std::vector<arc_descriptor> arcs_;
+  std::vector<Separatrix> separatrices_;
+  std::vector<Patch> patches_;
+  std::vector<char> irregular_;                  // per vertex
+  std::vector<std::size_t> node_of_vertex_;      // per vertex
+  std::vector<std::size_t> halfedge_separatrix_; // per halfedge (both of an edge)
+  std::vector<std::size_t> halfedge_arc_;        // per halfedge (both of an edge)
+  std::vector<std::size_t> halfedge_dart_;       // per halfedge: the dart leaving along it
+  std::vector<std::size_t> face_patch_;          // per face
+  std::vector<std::vector<std::size_t>> rotation_;
+  std::vector<std::size_t> rotation_position_;   // per dart
+  Embedding_storage embedding_;
+};
+
+template <class PolygonMesh>
+template <class EdgeIsConstrainedMap>
+void Separatrix_graph<PolygonMesh>::build(std::vector<Halfedge_chain> chains, EdgeIsConstrainedMap ecm)
+{
+  topology_ = internal::compute_mesh_topology(mesh_, index_);
+  irregular_.assign(index_.vertex_bound(), 0);
+  for(vertex_descriptor v : vertices(mesh_)) irregular_[index_(v)] = internal::is_irregular(v, mesh_) ? 1 : 0;
+
+  halfedge_separatrix_.assign(index_.halfedge_bound(), none);
+  separatrices_.resize(chains.size());
+  for(std::size_t s = 0; s < chains.size(); ++s) {
+    CGAL_precondition(!chains[s].empty());
+    bool boundary = true, crease = true;
+    for(halfedge_descriptor h : chains[s]) {
+      CGAL_precondition_msg(halfedge_separatrix_[index_(h)] == none, "R1: an edge carries two separatrices");
+      halfedge_separatrix_[index_(h)] = halfedge_separatrix_[index_(opposite(h, mesh_))] = s;
+      boundary = boundary && is_border_edge(h, mesh_);
+      crease = crease && get(ecm, edge(h, mesh_));
+    }
+    separatrices_[s].on_boundary = boundary;
+    separatrices_[s].on_crease = crease;
+  }
+  build_nodes(chains);
+  build_arcs(chains);
+  for(std::size_t s = 0; s < chains.size(); ++s) separatrices_[s].halfedges = std::move(chains[s]);
+  build_rotation();
+  build_patches();
+}
+
+template <class PolygonMesh>
+void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain>& chains)
+{
+  // Passages through each vertex, and chain ends: every chain end is a node.
+  std::vector<unsigned char> passages(index_.vertex_bound(), 0), is_end(index_.vertex_bound(), 0);
+  for(const Halfedge_chain& c : chains) {
+    is_end[index_(source(c.front(), mesh_))] = 1;
+    is_end[index_(target(c.back(), mesh_))] = 1;
+    for(std::size_t i = 0; i + 1 < c.size(); ++i) {
+      unsigned char& p = passages[index_(target(c[i], mesh_))];
+      CGAL_precondition_msg(p < 2, "R3: more than two separatrix passages at a vertex");
+      ++p;
+    }
+  }
+  node_of_vertex_.assign(index_.vertex_bound(), none);
+  for(vertex_descriptor v : vertices(mesh_)) {
+    const std::size_t i = index_(v);
+    Node_kind kind;
+    if(irregular_[i]) {
+      CGAL_precondition_msg(passages[i] == 0, "R2: a separatrix passes through a singular vertex");
+      kind = Node_kind::singular;
+    } else if(passages[i] == 2) {
+      kind = Node_kind::crossing;
+    } else if(is_end[i]) {
+      CGAL_precondition_msg(bool(is_border(v, mesh_)), "a separatrix ends at a regular interior vertex");
+      kind = Node_kind::boundary;
+    } else {
+      continue;
+    }
+    node_of_vertex_[i] = add_vertex(Node{v, kind, internal::valence(v, mesh_)}, graph_);
+  }
+}
+
+template <class PolygonMesh>
+void Separatrix_graph<PolygonMesh>::build_arcs(const std::vector<Halfedge_chain>& chains)
+{
+  halfedge_arc_.assign(index_.halfedge_bound(), none);
+  for(std::size_t s = 0; s < chains.size(); ++s) {
+    std::size_t from = node_of_vertex_[index_(source(chains[s].front(), mesh_))];
+    Arc a;
+    for(halfedge_descriptor h : chains[s]) {
+      a.halfedges.push_back(h);
+      const std::size_t to = node_of_vertex_[index_(target(h, mesh_))];
+      if(to == none) continue;
+      a.source_node = from;
+      a.target_node = to;
+      a.separatrix = s;
+      a.index = arcs_.size();
+      for(halfedge_descriptor g : a.halfedges)
+        halfedge_arc_[index_(g)] = halfedge_arc_[index_(opposite(g, mesh_))] = a.index;
+      separatrices_[s].arcs.push_back(a.index);
+      arcs_.push_back(add_edge(node_descriptor(from), node_descriptor(to), a, graph_).first);
+      a = Arc();
+      from = to;
+    }
+    CGAL_postcondition(a.halfedges.empty());
+  }
+}
+
+template <class PolygonMesh>
+void Separatrix_graph<PolygonMesh>::build_rotation()
+{
+  halfedge_dart_.assign(index_.halfedge_bound(), none);
+  for(std::size_t d = 0; d < number_of_darts(); ++d) halfedge_dart_[index_(dart_halfedge(d))] = d;
+
+  rotation_.assign(number_of_nodes(), {});
+  embedding_.assign(number_of_nodes(), {});
+  rotation_position_.assign(number_of_darts(), none);
+  for(std::size_t n = 0; n < number_of_nodes(); ++n) {
+    // Counter-clockwise around the vertex: the next outgoing halfedge is opposite(prev(h)),
+    // sweeping face(h) (faces are counter-clockwise, on the left of their halfedges).
+    const halfedge_descriptor start = opposite(halfedge(node(n).vertex, mesh_), mesh_);
+    halfedge_descriptor h = start;
+    do {
+      const std::size_t d = halfedge_dart_[index_(h)];
+      if(d != none) {
+        rotation_position_[d] = rotation_[n].size();
+        rotation_[n].push_back(d);
+        embedding_[n].push_back(arcs_[arc_of_dart(d)]);
+      }
+      h = opposite(prev(h, mesh_), mesh_);
+    } while(h != start);
+  }
+}
+
+template <class PolygonMesh>
+void Separatrix_graph<PolygonMesh>::build_patches()
+{
+  // Faces connected across edges that carry no separatrix.
+  face_patch_.assign(index_.face_bound(), none);
+  std::vector<face_descriptor> stack;
+  for(face_descriptor f : faces(mesh_)) {
+    if(face_patch_[index_(f)] != none) continue;
+    const std::size_t p = patches_.size();
+    patches_.emplace_back();
+    face_patch_[index_(f)] = p;
+    stack.push_back(f);
+    while(!stack.empty()) {
+      const face_descriptor g = stack.back();
+      stack.pop_back();
+      ++patches_[p].faces;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, mesh_), mesh_)) {
+        if(is_cut(h)) continue;
+        const face_descriptor n = face(opposite(h, mesh_), mesh_);
+        if(face_patch_[index_(n)] == none) {
+          face_patch_[index_(n)] = p;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+
+  // Boundary loops of darts.
+  std::vector<char> visited(number_of_darts(), 0);
+  for(std::size_t d0 = 0; d0 < number_of_darts(); ++d0) {
+    const std::size_t p = dart_left_patch(d0);
+    if(visited[d0] || p == none) continue;
+    std::vector<std::size_t> loop;
+    for(std::size_t d = d0; !visited[d]; d = next_dart_in_face(d)) {
+      CGAL_assertion(dart_left_patch(d) == p);
+      visited[d] = 1;
+      loop.push_back(d);
+    }
+    CGAL_assertion(loop.front() == d0);
+    patches_[p].corners += loop.size();
+    patches_[p].boundary.push_back(std::move(loop));
+  }
+
+  // Euler characteristic of each patch cut open along the separatrices: wedges - edges + faces.
+  // A wedge (vertex of the cut patch) is counted at its first corner after a cut edge; a vertex
+  // without any cut edge is one wedge.
+  std::vector<long> twice_edges(patches_.size(), 0), wedges(patches_.size(), 0);
+  std::vector<char> vertex_cut(index_.vertex_bound(), 0);
+  for(halfedge_descriptor h : halfedges(mesh_)) {
+    if(is_cut(h)) vertex_cut[index_(target(h, mesh_))] = 1;
+    if(is_border(h, mesh_)) continue;
+    const std::size_t p = face_patch_[index_(face(h, mesh_))];
+    twice_edges[p] += is_cut(h) ? 2 : 1;
+    if(is_cut(h)) ++wedges[p];
+  }
+  for(vertex_descriptor v : vertices(mesh_)) {
+    const halfedge_descriptor h = halfedge(v, mesh_);
+    if(h == GT::null_halfedge() || vertex_cut[index_(v)]) continue;
+    const std::size_t p = face_patch_[index_(face(h, mesh_))];
+    ++wedges[p];
+    if(irregular_[index_(v)]) ++patches_[p].singular_inside;
+  }
+  for(std::size_t p = 0; p < patches_.size(); ++p)
+    patches_[p].euler_characteristic = wedges[p] - twice_edges[p] / 2 + long(patches_[p].faces);
+}
+
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,118 @@
+// Tracing the initial separatrices of a quad mesh (Sec. 3.8).
+#ifndef CGAL_QUAD_DOMAINS_EXTRACT_SEPARATRIX_GRAPH_H
+#define CGAL_QUAD_DOMAINS_EXTRACT_SEPARATRIX_GRAPH_H
+
+#include <CGAL/Quad_domains/Separatrix_graph.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+namespace internal {
+
+// Walks from the outgoing halfedge `h` straight through regular vertices (leaving by the
+// halfedge opposite to the one it came in by) until `stop(vertex)` holds.
+template <class PolygonMesh, class Stop, class Step>
+std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>
+trace_chain(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& mesh,
+            const Stop& stop, const Step& step)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> chain{h};
+  const std::size_t bound = num_halfedges(mesh);
+  while(!stop(target(h, mesh))) {
+    h = step(h);
+    chain.push_back(h);
+    CGAL_assertion_msg(chain.size() <= bound, "a separatrix does not end");
+    if(chain.size() > bound) break;
+  }
+  return chain;
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadDomainsRef
+/// Traces the separatrices of the quad mesh `mesh` and returns their graph (Sec. 3.8).
+///
+/// A port is an outgoing halfedge of a singular vertex (an interior vertex of valence != 4 or
+/// a boundary vertex of valence != 3). The separatrix of a port goes straight through regular
+/// vertices until it reaches a singular vertex or the boundary, where it ends. Boundary edges
+/// are separatrices too, split at every boundary node; a boundary loop without any node gets one
+/// at the first of its vertices.
+///
+/// \param mesh a quad mesh, checked with `check_quad_mesh()`
+/// \param np optional named parameters among:
+///   - `edge_is_constrained_map`: a readable edge property map of `bool` marking creases;
+///     separatrices whose every edge is marked are tagged `on_crease` (Sec. 3.7).
+///     Default: no crease.
+template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
+                                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef boost::graph_traits<PolygonMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+
+  const auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+                                    CGAL::Static_boolean_property_map<edge_descriptor, false>());
+
+  const internal::Mesh_indices<PolygonMesh> index(mesh);
+  std::vector<char> singular(index.vertex_bound(), 0), boundary_node(index.vertex_bound(), 0);
+  std::vector<char> used(index.halfedge_bound(), 0);
+  for(auto v : vertices(mesh)) singular[index(v)] = internal::is_irregular(v, mesh) ? 1 : 0;
+
+  std::vector<std::vector<halfedge_descriptor>> chains;
+  auto keep = [&](std::vector<halfedge_descriptor> chain) {
+    for(halfedge_descriptor h : chain) used[index(h)] = used[index(opposite(h, mesh))] = 1;
+    chains.push_back(std::move(chain));
+  };
+
+  // Interior separatrices, from every port that does not run along the boundary.
+  const auto interior_stop = [&](typename GT::vertex_descriptor w) {
+    return singular[index(w)] || bool(is_border(w, mesh));
+  };
+  const auto straight = [&](halfedge_descriptor h) { return next(opposite(next(h, mesh), mesh), mesh); };
+  for(auto v : vertices(mesh)) {
+    if(!singular[index(v)]) continue;
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) {
+      if(used[index(h)] || is_border_edge(h, mesh)) continue;
+      std::vector<halfedge_descriptor> chain = internal::trace_chain(h, mesh, interior_stop, straight);
+      const auto end = target(chain.back(), mesh);
+      if(!singular[index(end)]) boundary_node[index(end)] = 1; // a separatrix ends on the boundary
+      keep(std::move(chain));
+    }
+  }
+
+  // Boundary separatrices: runs of boundary edges between boundary nodes.
+  for(auto v : vertices(mesh))
+    if(singular[index(v)] && is_border(v, mesh)) boundary_node[index(v)] = 1;
+  const auto along_boundary = [&](halfedge_descriptor h) {
+    return is_border(h, mesh) ? next(h, mesh) : opposite(prev(opposite(h, mesh), mesh), mesh);
+  };
+  const auto boundary_stop = [&](typename GT::vertex_descriptor w) { return boundary_node[index(w)] != 0; };
+  auto trace_boundary = [&](halfedge_descriptor h) {
+    keep(internal::trace_chain(h, mesh, boundary_stop, along_boundary));
+  };
+  for(auto v : vertices(mesh)) {
+    if(!boundary_node[index(v)]) continue;
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh))
+      if(!used[index(h)] && is_border_edge(h, mesh)) trace_boundary(h);
+  }
+  for(halfedge_descriptor h : halfedges(mesh)) {
+    if(used[index(h)] || !is_border(h, mesh)) continue;
+    boundary_node[index(source(h, mesh))] = 1; // anchor of a loop without nodes
+    trace_boundary(h);
+  }
+
+  return Separatrix_graph<PolygonMesh>(mesh, std::move(chains), ecm);
+}
+
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif

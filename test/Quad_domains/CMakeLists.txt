@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Few executables: each translation unit with Surface_mesh and gtest is slow to compile.
+function(quad_domains_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE Quad_domains::Quad_domains GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    QUAD_DOMAINS_DATA_DIR="${QUAD_DOMAINS_DATA_DIR}"
+    QUAD_DOMAINS_TOOL="$<TARGET_FILE:quad_domains>")
+  add_dependencies(${name} quad_domains)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+quad_domains_test(test_input test_input.cpp)
+quad_domains_test(test_separatrix_graph test_separatrix_graph.cpp)
