@@ -1,0 +1,3 @@
+add_executable(benchmark_extraction benchmark_extraction.cpp)
+target_link_libraries(benchmark_extraction PRIVATE Quad_domains::Quad_domains)
+target_compile_definitions(benchmark_extraction PRIVATE QUAD_DOMAINS_DATA_DIR="${QUAD_DOMAINS_DATA_DIR}")

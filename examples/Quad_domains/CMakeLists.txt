@@ -1,0 +1,7 @@
+foreach(example extract_separatrix_graph)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE Quad_domains::Quad_domains)
+  if(BUILD_TESTING)
+    add_test(NAME example_${example} COMMAND ${example})
+  endif()
+endforeach()

@@ -1,0 +1,49 @@
+// Extracts the graph of separatrices of a quad mesh and walks its rotation system.
+// Usage: extract_separatrix_graph [INPUT.off|.obj|.ply]  (default: a generated twisted cube)
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Quad_domains/extract_separatrix_graph.h>
+#include <CGAL/Quad_domains/generate_quad_meshes.h>
+#include <CGAL/Quad_domains/read_quad_mesh.h>
+
+#include <iostream>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace QD = CGAL::Quad_domains;
+
+int main(int argc, char** argv)
+{
+  Mesh mesh;
+  if(argc > 1) {
+    const QD::Input_report report = QD::read_quad_mesh(argv[1], mesh);
+    if(report.has_errors()) {
+      std::cerr << report.first_error()->message << '\n';
+      return 2;
+    }
+  } else {
+    QD::make_twisted_cube(8, 1, mesh); // the paper's Fig. 4 situation
+  }
+
+  const QD::Separatrix_graph<Mesh> graph = QD::extract_separatrix_graph(mesh);
+  std::cout << "singular nodes: " << graph.number_of_singular_nodes() << '\n'
+            << "crossings:      " << graph.number_of_crossings() << '\n'
+            << "separatrices:   " << graph.number_of_separatrices() << '\n'
+            << "patches:        " << graph.number_of_patches() << " ("
+            << graph.number_of_rectangular_patches() << " rectangles)\n";
+
+  // The ports of the first singular node, counter-clockwise, with where each arc leads.
+  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n) {
+    if(graph.node(n).kind != QD::Node_kind::singular) continue;
+    std::cout << "node " << n << " (valence " << graph.node(n).valence << "), ports counter-clockwise:\n";
+    for(std::size_t d : graph.rotation(n))
+      std::cout << "  arc " << graph.arc_of_dart(d) << " to node " << graph.dart_target(d) << ", patch on its left "
+                << graph.dart_left_patch(d) << '\n';
+    break;
+  }
+
+  // Euler's identity on a closed mesh: P = X + S - 2c + 2g.
+  const long expected = long(graph.number_of_crossings()) + graph.patch_floor();
+  return long(graph.number_of_patches()) == expected ? 0 : 1;
+}

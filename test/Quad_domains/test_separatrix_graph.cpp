@@ -1,0 +1,625 @@
+// The separatrix graph: counts derived by hand on generated meshes, the shared meshes' table,
+// the rotation system, the faces of the graph against the patches labelled on the mesh, and
+// the tool's stats and graph commands.
+#include "test_support.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Quad_domains/extract_separatrix_graph.h>
+#include <CGAL/Quad_domains/generate_quad_meshes.h>
+#include <CGAL/Quad_domains/read_quad_mesh.h>
+
+#include <boost/graph/planar_face_traversal.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Mesh::Halfedge_index halfedge_descriptor;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef CGAL::Quad_domains::Separatrix_graph<Mesh> Graph;
+namespace QD = CGAL::Quad_domains;
+using QD::Node_kind;
+
+// ---------------------------------------------------------------------------------------------
+// Independent re-derivations from the separatrix chains alone.
+
+// Faces grouped across edges that no separatrix uses.
+std::vector<std::size_t> patches_from_chains(const Mesh& mesh, const Graph& g, std::size_t& count)
+{
+  std::vector<char> on_sep(mesh.number_of_edges(), 0);
+  for(const auto& s : g.separatrices())
+    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
+  std::vector<std::size_t> label(mesh.number_of_faces(), std::size_t(-1));
+  count = 0;
+  for(auto f : mesh.faces()) {
+    if(label[f] != std::size_t(-1)) continue;
+    std::vector<Mesh::Face_index> stack{f};
+    label[f] = count;
+    while(!stack.empty()) {
+      auto x = stack.back();
+      stack.pop_back();
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(x), mesh)) {
+        auto o = mesh.opposite(h);
+        if(on_sep[mesh.edge(h)] || mesh.is_border(o)) continue;
+        if(label[mesh.face(o)] == std::size_t(-1)) {
+          label[mesh.face(o)] = count;
+          stack.push_back(mesh.face(o));
+        }
+      }
+    }
+    ++count;
+  }
+  return label;
+}
+
+struct Patch_shape
+{
+  std::size_t corners = 0;   // boundary wedges of one face (a quarter turn)
+  std::size_t flat = 0;      // boundary wedges of two faces
+  std::size_t other = 0;     // boundary wedges of three or more faces
+  std::size_t irregular_inside = 0;
+  long chi = 0;              // V - E + F of the patch cut open along separatrices
+};
+
+// Shape of every patch from the mesh: wedges around each vertex between separatrix edges.
+std::vector<Patch_shape> shapes_from_chains(const Mesh& mesh, const Graph& g, const std::vector<std::size_t>& label,
+                                            std::size_t count)
+{
+  std::vector<char> on_sep(mesh.number_of_edges(), 0);
+  for(const auto& s : g.separatrices())
+    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
+  auto cut = [&](halfedge_descriptor h) { return on_sep[mesh.edge(h)] || mesh.is_border(mesh.edge(h)); };
+  std::vector<Patch_shape> shape(count);
+  std::vector<long> faces(count, 0), twice_edges(count, 0);
+  for(auto f : mesh.faces()) ++faces[label[f]];
+  for(auto h : mesh.halfedges())
+    if(!mesh.is_border(h)) twice_edges[label[mesh.face(h)]] += cut(h) ? 2 : 1;
+  for(auto v : mesh.vertices()) {
+    std::size_t valence = 0, cuts = 0;
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
+      ++valence;
+      cuts += cut(h) ? 1 : 0;
+    }
+    const bool irregular = mesh.is_border(v) ? valence != 3 : valence != 4;
+    if(cuts == 0) {
+      auto& s = shape[label[mesh.face(mesh.halfedge(v))]];
+      ++s.chi;
+      s.irregular_inside += irregular ? 1 : 0;
+      continue;
+    }
+    // Each wedge starts at a face corner whose incoming halfedge runs along a cut edge; walk
+    // counter-clockwise (to the next face around v) until the next cut.
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
+      if(mesh.is_border(h) || !cut(h)) continue;
+      std::size_t n = 0;
+      halfedge_descriptor c = h;
+      do {
+        ++n;
+        c = mesh.opposite(mesh.next(c));
+      } while(!mesh.is_border(c) && !cut(c));
+      auto& s = shape[label[mesh.face(h)]];
+      ++s.chi;
+      (n == 1 ? s.corners : n == 2 ? s.flat : s.other) += 1;
+    }
+  }
+  for(std::size_t p = 0; p < count; ++p) shape[p].chi += faces[p] - twice_edges[p] / 2;
+  return shape;
+}
+
+// Checks everything that must hold for any extracted graph; returns the number of rectangles
+// re-derived from the mesh.
+std::size_t check_graph(const Mesh& mesh, const Graph& g)
+{
+  // Ports: every outgoing halfedge of every singular vertex starts or ends exactly one separatrix.
+  std::map<halfedge_descriptor, int> port_use;
+  for(const auto& s : g.separatrices()) {
+    ++port_use[s.halfedges.front()];
+    ++port_use[mesh.opposite(s.halfedges.back())];
+  }
+  for(auto v : mesh.vertices()) {
+    if(!g.is_singular(v)) continue;
+    EXPECT_NE(g.node_of_vertex(v), Graph::none);
+    for(auto h : CGAL::halfedges_around_source(v, mesh)) EXPECT_EQ(port_use[h], 1) << "port of vertex " << v;
+  }
+
+  // Separatrices walk straight (opposite halfedges) through regular interior vertices.
+  for(const auto& s : g.separatrices())
+    for(std::size_t i = 0; i + 1 < s.halfedges.size(); ++i) {
+      const auto w = mesh.target(s.halfedges[i]);
+      EXPECT_FALSE(g.is_singular(w));
+      if(!mesh.is_border(w)) {
+        EXPECT_EQ(s.halfedges[i + 1], mesh.next(mesh.opposite(mesh.next(s.halfedges[i]))));
+      }
+    }
+
+  // Rotation system: consecutive darts around a node are met in this order when turning
+  // counter-clockwise, and no other port of the node lies between them; checked by turning
+  // clockwise (next(opposite(h))) from each dart back to its predecessor.
+  for(std::size_t n = 0; n < g.number_of_nodes(); ++n) {
+    const auto& rot = g.rotation(n);
+    EXPECT_EQ(rot.size(), degree(Graph::node_descriptor(n), g.graph()));
+    for(std::size_t i = 0; i < rot.size(); ++i) {
+      EXPECT_EQ(g.dart_origin(rot[i]), n);
+      const auto prev = g.dart_halfedge(rot[(i + rot.size() - 1) % rot.size()]);
+      auto h = g.dart_halfedge(rot[i]);
+      do {
+        h = mesh.next(mesh.opposite(h));
+      } while(g.dart_of_halfedge(h) == Graph::none);
+      EXPECT_EQ(h, prev) << "node " << n;
+    }
+  }
+
+  // Patches: the graph's labels are a relabelling of the ones re-derived here.
+  std::size_t count = 0;
+  const std::vector<std::size_t> label = patches_from_chains(mesh, g, count);
+  EXPECT_EQ(count, g.number_of_patches());
+  std::map<std::size_t, std::size_t> relabel;
+  for(auto f : mesh.faces()) {
+    auto it = relabel.emplace(label[f], g.patch_of_face(f)).first;
+    EXPECT_EQ(it->second, g.patch_of_face(f));
+  }
+  EXPECT_EQ(relabel.size(), count);
+
+  // Rectangles re-derived: a disk, four quarter-turn corners, no other turn, regular inside.
+  std::size_t rectangles = 0;
+  const std::vector<Patch_shape> shape = shapes_from_chains(mesh, g, label, count);
+  for(std::size_t p = 0; p < count; ++p) {
+    const Patch_shape& s = shape[p];
+    const bool rectangle = s.chi == 1 && s.corners == 4 && s.other == 0 && s.irregular_inside == 0;
+    rectangles += rectangle ? 1 : 0;
+    EXPECT_EQ(rectangle, g.patch(relabel[p]).is_rectangle()) << "patch " << p;
+  }
+  EXPECT_EQ(rectangles, g.number_of_rectangular_patches());
+
+  // Faces of the graph (our dart traversal) against the patches on the mesh: each dart loop
+  // runs along arcs whose left side lies in the patch of that loop.
+  for(std::size_t p = 0; p < g.number_of_patches(); ++p)
+    for(const auto& loop : g.patch(p).boundary)
+      for(std::size_t d : loop) EXPECT_EQ(g.patch_of_face(mesh.face(g.dart_halfedge(d))), p);
+  return rectangles;
+}
+
+// Boost's face traversal over the rotation system: every face found is the boundary of one
+// patch, with the same arcs (an arc with the patch on both sides counted twice).
+struct Collect_faces : boost::planar_face_traversal_visitor
+{
+  std::vector<std::vector<std::size_t>> faces;
+  const Graph* g = nullptr;
+  void begin_face() { faces.emplace_back(); }
+  template <class Edge>
+  void next_edge(Edge e) { faces.back().push_back(g->graph()[e].index); }
+};
+
+void check_face_traversal(const Mesh& mesh, const Graph& g)
+{
+  for(std::size_t a = 0; a < g.number_of_arcs(); ++a)
+    ASSERT_NE(g.arc(a).source_node, g.arc(a).target_node) << "boost's traversal needs a graph without self-loops";
+  Collect_faces visitor;
+  visitor.g = &g;
+  boost::planar_face_traversal(g.graph(), g.planar_embedding(), visitor, g.arc_index_map());
+
+  // Patch -> sorted arcs around it, from the mesh: each arc's halfedge side faces. The outside
+  // of each boundary loop is a face of the graph too (keyed after the patches).
+  std::map<halfedge_descriptor, std::size_t> border_loop;
+  std::size_t loops = 0;
+  for(auto h : mesh.halfedges()) {
+    if(!mesh.is_border(h) || border_loop.count(h)) continue;
+    const std::size_t id = g.number_of_patches() + loops++;
+    for(auto c : CGAL::halfedges_around_face(h, mesh)) border_loop[c] = id;
+  }
+  std::map<std::size_t, std::vector<std::size_t>> patch_arcs;
+  for(std::size_t a = 0; a < g.number_of_arcs(); ++a) {
+    const auto h = g.arc(a).halfedges.front();
+    for(auto side : {h, mesh.opposite(h)})
+      patch_arcs[mesh.is_border(side) ? border_loop[side] : g.patch_of_face(mesh.face(side))].push_back(a);
+  }
+
+  std::multiset<std::vector<std::size_t>> from_mesh, from_boost;
+  for(auto& kv : patch_arcs) {
+    std::sort(kv.second.begin(), kv.second.end());
+    from_mesh.insert(kv.second);
+  }
+  for(auto& f : visitor.faces) {
+    std::sort(f.begin(), f.end());
+    from_boost.insert(f);
+  }
+  EXPECT_EQ(visitor.faces.size(), g.number_of_patches() + loops);
+  EXPECT_EQ(loops, g.number_of_boundary_loops());
+  EXPECT_TRUE(from_mesh == from_boost);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Twisted cube, by hand. Belt positions t in [0, 4N) run counter-clockwise (seen from above)
+// around the side faces; corners are at multiples of N. Crossing the seam going up adds the
+// twist K; a line entering the top or bottom face at position t leaves it at 3N - t (from the
+// sides y = 0, y = N) or 5N - t (from x = 0, x = N). Crossings: every time a line passes a
+// non-corner position of the bottom or top boundary it crosses a cube-edge separatrix, and two
+// lines crossing one face in perpendicular directions cross once inside it.
+struct Cube_counts
+{
+  std::size_t crossings = 0;
+  std::size_t vertical_separatrices = 0;
+};
+
+Cube_counts twisted_cube_by_hand(long n, long k)
+{
+  const long belt = 4 * n;
+  auto mod = [belt](long t) { return ((t % belt) + belt) % belt; };
+  auto across = [&](long t) { return (t / n) % 2 == 0 ? mod(3 * n - t) : mod(5 * n - t); };
+  std::set<std::pair<long, long>> top_lines, bottom_lines; // (min, max) entry positions
+  long ring_crossings = 0;
+  std::size_t ends = 0;
+  // Follow the vertical port of every corner: bottom corners go up, top corners go down.
+  for(int start_top = 0; start_top < 2; ++start_top)
+    for(long c = 0; c < 4; ++c) {
+      long t = c * n; // position in the coordinates of the half we are in
+      bool up = !start_top;
+      for(;;) {
+        if(up) {
+          t = mod(t + k); // seam
+          if(t % n == 0) break;
+          const long q = across(t);
+          top_lines.insert({std::min(t, q), std::max(t, q)});
+          ring_crossings += 2;
+          t = q;
+          up = false;
+        } else {
+          t = mod(t - k);
+          if(t % n == 0) break;
+          const long q = across(t);
+          bottom_lines.insert({std::min(t, q), std::max(t, q)});
+          ring_crossings += 2;
+          t = q;
+          up = true;
+        }
+      }
+      ++ends;
+    }
+  auto face_crossings = [n](const std::set<std::pair<long, long>>& lines) {
+    long along_x = 0, along_y = 0; // lines entering from y = const sides vs x = const sides
+    for(const auto& l : lines) ((l.first / n) % 2 == 0 ? along_x : along_y) += 1;
+    return along_x * along_y;
+  };
+  Cube_counts c;
+  c.crossings = std::size_t(ring_crossings / 2 + face_crossings(top_lines) + face_crossings(bottom_lines));
+  c.vertical_separatrices = ends / 2;
+  return c;
+}
+
+TEST(TwistedCube, UntwistedIsTheCube)
+{
+  for(std::size_t n : {2, 3, 8}) {
+    Mesh m;
+    QD::make_twisted_cube(n, 0, m);
+    EXPECT_EQ(m.number_of_faces(), 6 * n * n);
+    EXPECT_EQ(m.number_of_vertices(), 6 * n * n + 2);
+    const Graph g = QD::extract_separatrix_graph(m);
+    EXPECT_EQ(g.genus(), 0u);
+    EXPECT_EQ(g.number_of_singular_nodes(), 8u);
+    EXPECT_EQ(g.singular_valences(), (std::map<std::size_t, std::size_t>{{3, 8}}));
+    EXPECT_EQ(g.number_of_separatrices(), 12u);
+    EXPECT_EQ(g.total_separatrix_length(), 12 * n);
+    EXPECT_EQ(g.number_of_crossings(), 0u);
+    EXPECT_EQ(g.number_of_patches(), 6u);
+    EXPECT_EQ(check_graph(m, g), 6u);
+    check_face_traversal(m, g);
+  }
+}
+
+TEST(TwistedCube, Figure4)
+{
+  // The paper's Fig. 4: 8 singularities, 12 separatrices crossing 10 times, 16 patches.
+  Mesh m;
+  QD::make_twisted_cube(2, 1, m);
+  const Graph g = QD::extract_separatrix_graph(m);
+  EXPECT_EQ(g.number_of_separatrices(), 12u);
+  EXPECT_EQ(g.number_of_crossings(), 10u);
+  EXPECT_EQ(g.number_of_patches(), 16u);
+  EXPECT_EQ(check_graph(m, g), 16u);
+}
+
+TEST(TwistedCube, CountsByHand)
+{
+  for(auto nk : std::vector<std::pair<long, long>>{{2, 1}, {3, 1}, {5, 2}, {8, 1}, {8, 2}, {8, 3}, {8, 4}, {8, 9}, {16, 3}}) {
+    Mesh m;
+    QD::make_twisted_cube(std::size_t(nk.first), std::size_t(nk.second), m);
+    const Graph g = QD::extract_separatrix_graph(m);
+    const Cube_counts expected = twisted_cube_by_hand(nk.first, nk.second);
+    SCOPED_TRACE("N = " + std::to_string(nk.first) + ", K = " + std::to_string(nk.second));
+    EXPECT_EQ(expected.vertical_separatrices, 4u);
+    EXPECT_EQ(g.number_of_singular_nodes(), 8u);
+    EXPECT_EQ(g.number_of_separatrices(), 12u);
+    EXPECT_EQ(g.number_of_crossings(), expected.crossings);
+    EXPECT_GT(g.number_of_crossings(), 0u);
+    EXPECT_EQ(long(g.number_of_patches()), long(expected.crossings) + 6); // P = X + S - 2
+    EXPECT_EQ(check_graph(m, g), g.number_of_patches());
+    check_face_traversal(m, g);
+  }
+}
+
+TEST(TwistedCube, RotationIsCounterClockwiseAroundTheOutwardNormal)
+{
+  for(std::size_t k : {0, 1}) {
+    Mesh m;
+    QD::make_twisted_cube(8, k, m);
+    const Graph g = QD::extract_separatrix_graph(m);
+    const K::Point_3 center(4, 4, 4);
+    std::size_t checked = 0;
+    for(std::size_t n = 0; n < g.number_of_nodes(); ++n) {
+      const auto v = g.node(n).vertex;
+      const K::Point_3 p = m.point(v);
+      const bool seam = std::abs(p.z() - 4.0) < 1.5; // sheared quads: skip
+      if(seam) continue;
+      const K::Vector_3 normal = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, m);
+      EXPECT_GT(normal * (p - center), 0.0);
+      // Angles of the ports in the tangent plane must increase counter-clockwise.
+      const auto& rot = g.rotation(n);
+      K::Vector_3 e1 = m.point(m.target(g.dart_halfedge(rot[0]))) - p;
+      e1 = e1 - (e1 * normal) * normal;
+      const K::Vector_3 e2 = CGAL::cross_product(normal, e1);
+      double last = -1;
+      for(std::size_t d : rot) {
+        const K::Vector_3 w = m.point(m.target(g.dart_halfedge(d))) - p;
+        double a = std::atan2(w * e2, w * e1);
+        if(a < -1e-9) a += 2 * M_PI;
+        EXPECT_GT(a, last) << "node " << n;
+        last = a;
+      }
+      ++checked;
+    }
+    EXPECT_GE(checked, 8u);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Helical torus with one diagonal collapse at quad (i, j): singular vertices of valence 6 (the
+// merged corners) and 3, 3. The two columns through the collapse close on themselves; the rows
+// through it leave row r and come back on row r + shift, so they sweep every row congruent to
+// j or j + 1 modulo gcd(shift, V). Each full row they sweep crosses the two columns once.
+
+TEST(HelicalTorus, OneCollapseByHand)
+{
+  const std::size_t u = 10, v = 8;
+  for(std::size_t shift : {0, 1, 2, 3, 4, 5}) {
+    Mesh m;
+    QD::make_helical_torus(u, v, shift, {{4, 3}}, m);
+    const Graph g = QD::extract_separatrix_graph(m);
+    SCOPED_TRACE("shift " + std::to_string(shift));
+    const std::size_t gcd = std::gcd(shift, v);
+    const std::size_t swept_rows = gcd == 1 ? v : 2 * v / gcd;
+    EXPECT_EQ(m.number_of_faces(), u * v - 1);
+    EXPECT_EQ(m.number_of_vertices(), u * v - 1);
+    EXPECT_EQ(g.genus(), 1u);
+    EXPECT_EQ(g.singular_valences(), (std::map<std::size_t, std::size_t>{{3, 2}, {6, 1}}));
+    EXPECT_EQ(g.number_of_separatrices(), 6u);
+    EXPECT_EQ(g.number_of_crossings(), 2 * (swept_rows - 2));
+    EXPECT_EQ(g.number_of_patches(), g.number_of_crossings() + 3); // P = X + S - 2 + 2g
+    EXPECT_EQ(check_graph(m, g), g.number_of_patches());
+    check_face_traversal(m, g);
+  }
+}
+
+TEST(HelicalTorus, SeveralCollapsesKeepEuler)
+{
+  Mesh m;
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}, {9, 0}}, m);
+  const Graph g = QD::extract_separatrix_graph(m);
+  EXPECT_EQ(g.number_of_singular_nodes(), 9u);
+  EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
+  EXPECT_GT(g.number_of_crossings(), 0u);
+  EXPECT_EQ(check_graph(m, g), g.number_of_patches());
+  EXPECT_THROW(QD::make_helical_torus(24, 16, 5, {{3, 3}, {4, 4}}, m), std::invalid_argument);
+}
+
+TEST(HelicalTorus, RegularTorusHasNoSeparatrix)
+{
+  Mesh m;
+  QD::make_helical_torus(12, 8, 3, {}, m);
+  const Graph g = QD::extract_separatrix_graph(m);
+  EXPECT_EQ(g.number_of_separatrices(), 0u);
+  EXPECT_EQ(g.number_of_patches(), 1u);
+  EXPECT_EQ(g.number_of_rectangular_patches(), 0u); // a torus, not a disk
+  EXPECT_EQ(g.patch(0).euler_characteristic, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Boundaries: a 5 x 5 grid with the middle quad removed. Outer corners (valence 2) and hole
+// corners (valence 4 on the boundary) are singular; each hole corner sends two separatrices
+// straight to the outer boundary, where they end at boundary nodes.
+
+Mesh grid_with_hole()
+{
+  std::vector<K::Point_3> points;
+  std::vector<std::array<std::size_t, 4>> quads;
+  for(int y = 0; y <= 5; ++y)
+    for(int x = 0; x <= 5; ++x) points.emplace_back(x, y, 0);
+  for(std::size_t y = 0; y < 5; ++y)
+    for(std::size_t x = 0; x < 5; ++x)
+      if(x != 2 || y != 2) quads.push_back({y * 6 + x, y * 6 + x + 1, (y + 1) * 6 + x + 1, (y + 1) * 6 + x});
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, quads, m);
+  return m;
+}
+
+TEST(Boundary, GridWithHole)
+{
+  const Mesh m = grid_with_hole();
+  const Graph g = QD::extract_separatrix_graph(m);
+  EXPECT_EQ(g.number_of_boundary_loops(), 2u);
+  EXPECT_EQ(g.singular_valences(), (std::map<std::size_t, std::size_t>{{2, 4}, {4, 4}}));
+  std::size_t boundary_nodes = 0, on_boundary = 0;
+  for(std::size_t n = 0; n < g.number_of_nodes(); ++n) boundary_nodes += g.node(n).kind == Node_kind::boundary;
+  for(const auto& s : g.separatrices()) on_boundary += s.on_boundary;
+  EXPECT_EQ(boundary_nodes, 8u);
+  EXPECT_EQ(g.number_of_crossings(), 0u);
+  EXPECT_EQ(g.number_of_separatrices(), 8u + 12u + 4u);
+  EXPECT_EQ(on_boundary, 16u);
+  EXPECT_EQ(g.number_of_patches(), 8u);
+  EXPECT_EQ(check_graph(m, g), 8u);
+  check_face_traversal(m, g);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Creases (Sec. 3.7): separatrices lying on sharp edges are tagged.
+
+TEST(Creases, CubeEdgesAreTagged)
+{
+  for(std::size_t k : {0, 1}) {
+    Mesh m;
+    QD::make_twisted_cube(8, k, m);
+    auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60, sharp);
+    const Graph g = QD::extract_separatrix_graph(m, CGAL::parameters::edge_is_constrained_map(sharp));
+    std::size_t tagged = 0;
+    for(const auto& s : g.separatrices()) tagged += s.on_crease;
+    // Untwisted, all 12 cube edges are sharp; twisted, the 4 vertical separatrices leave them.
+    EXPECT_EQ(tagged, k == 0 ? 12u : 8u);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shared meshes: S, X, P exactly as in ../shared/data/SOURCES.md.
+
+struct Expected
+{
+  const char* file;
+  std::size_t genus, singular, crossings, patches;
+};
+
+const Expected shared_table[] = {
+    {"bolt_quad.obj", 0, 24, 30, 52},          {"bunny_quad.obj", 0, 50, 131, 179},
+    {"drillhole_quad.off", 0, 26, 192, 216},   {"fandisk_quad.off", 0, 30, 380, 408},
+    {"fertility_fine_quad.obj", 4, 38, 84, 128}, {"fertility_quad.off", 4, 48, 2217, 2271},
+    {"holes3_quad.obj", 3, 32, 32, 68},        {"joint_quad.obj", 2, 44, 658, 704},
+    {"rockerarm_quad.obj", 1, 30, 45, 75},     {"sculpt_quad.obj", 2, 16, 60, 78},
+    {"torus_regular_quad.off", 1, 0, 0, 1},
+};
+
+TEST(SharedMeshes, TableOfSources)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const Expected& e : shared_table) {
+    SCOPED_TRACE(e.file);
+    Mesh m;
+    const QD::Input_report report = QD::read_quad_mesh(dir + "/" + e.file, m);
+    ASSERT_FALSE(report.has_errors());
+    const Graph g = QD::extract_separatrix_graph(m);
+    EXPECT_EQ(g.genus(), e.genus);
+    EXPECT_EQ(g.number_of_singular_nodes(), e.singular);
+    EXPECT_EQ(g.number_of_crossings(), e.crossings);
+    EXPECT_EQ(g.number_of_patches(), e.patches);
+    const std::size_t rectangles = check_graph(m, g);
+    if(e.singular > 0) {
+      EXPECT_EQ(rectangles, e.patches);
+      EXPECT_EQ(long(e.patches), long(e.crossings) + long(e.singular) - 2 + 2 * long(e.genus));
+      check_face_traversal(m, g);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The tool.
+
+TEST(Tool, StatsJsonOnGeneratedCube)
+{
+  const auto dir = quad_domains_test::fresh_dir("stats");
+  const std::string file = (dir / "cube.off").string();
+  ASSERT_EQ(quad_domains_test::run_tool("generate twisted-cube --size 2 --twist 1 -o '" + file + "'").exit_code, 0);
+  const auto r = quad_domains_test::run_tool("stats '" + file + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for(const char* kv : {"\"vertices\": 26", "\"faces\": 24", "\"genus\": 0", "\"singular_nodes\": 8",
+                        "\"separatrices\": 12", "\"crossings\": 10", "\"patches\": 16", "\"rectangular_patches\": 16"})
+    EXPECT_NE(r.out.find(kv), std::string::npos) << kv << " in " << r.out;
+}
+
+TEST(Tool, GraphObjListsSeparatricesOverInputVertices)
+{
+  const auto dir = quad_domains_test::fresh_dir("graph");
+  const std::string in = (dir / "torus.obj").string(), out = (dir / "seps.obj").string();
+  ASSERT_EQ(quad_domains_test::run_tool("generate helical-torus --u 10 --v 8 --shift 3 --collapse 4,3 -o '" + in + "'").exit_code, 0);
+  const auto r = quad_domains_test::run_tool("graph '" + in + "' -o '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(in, m).has_errors());
+  std::ifstream is(out);
+  std::string line;
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::vector<std::size_t>> l;
+  while(std::getline(is, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if(tag == "v") {
+      std::array<double, 3> p;
+      ls >> p[0] >> p[1] >> p[2];
+      v.push_back(p);
+    } else if(tag == "l") {
+      l.emplace_back();
+      std::size_t i;
+      while(ls >> i) l.back().push_back(i);
+    }
+  }
+  ASSERT_EQ(v.size(), m.number_of_vertices());
+  for(auto u : m.vertices()) {
+    EXPECT_EQ(v[u][0], m.point(u).x());
+    EXPECT_EQ(v[u][1], m.point(u).y());
+    EXPECT_EQ(v[u][2], m.point(u).z());
+  }
+  ASSERT_EQ(l.size(), 6u);
+  const Graph g = QD::extract_separatrix_graph(m);
+  std::size_t edges = 0;
+  for(const auto& poly : l) {
+    ASSERT_GE(poly.size(), 2u);
+    EXPECT_TRUE(g.is_singular(vertex_descriptor(poly.front() - 1)));
+    EXPECT_TRUE(g.is_singular(vertex_descriptor(poly.back() - 1)));
+    for(std::size_t i = 0; i + 1 < poly.size(); ++i) {
+      EXPECT_TRUE(m.halfedge(vertex_descriptor(poly[i] - 1), vertex_descriptor(poly[i + 1] - 1)) != Mesh::null_halfedge());
+      if(i > 0) EXPECT_FALSE(g.is_singular(vertex_descriptor(poly[i] - 1)));
+    }
+    edges += poly.size() - 1;
+  }
+  EXPECT_EQ(edges, g.total_separatrix_length());
+}
+
+TEST(Tool, UsageErrorsExitWithTwo)
+{
+  for(const char* args : {"", "frobnicate", "stats", "stats a.off b.off", "graph x.off", "generate sphere -o x.off",
+                          "generate twisted-cube --size 1 -o x.off", "generate twisted-cube --size abc -o x.off",
+                          "stats x.off --bogus"}) {
+    const auto r = quad_domains_test::run_tool(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("quad_domains: error: ", 0), 0u) << r.err;
+  }
+  EXPECT_EQ(quad_domains_test::run_tool("--help").exit_code, 0);
+  EXPECT_EQ(quad_domains_test::run_tool("stats --help").exit_code, 0);
+}
+
+TEST(Tool, DemoWritesItsOutputs)
+{
+  const auto dir = quad_domains_test::fresh_dir("demo");
+  const auto r = quad_domains_test::run_tool("demo -o '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for(const char* f : {"twisted_cube.off", "separatrices.obj", "stats.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  EXPECT_NE(r.out.find("crossings"), std::string::npos);
+  // Nothing temporary is left behind.
+  for(const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_NE(e.path().filename().string()[0], '.');
+}
+
+} // namespace
