@@ -13,6 +13,8 @@ option(QUAD_DOMAINS_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 
 # CTest first: CGAL declares BUILD_TESTING OFF otherwise.
 include(CTest)
+# The tests run in Debug on purpose (CGAL's checks are off under NDEBUG).
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
@@ -20,6 +22,10 @@ find_package(Boost 1.74 REQUIRED)
 
 set(QUAD_DOMAINS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Folder of the shared meshes (quad/, tri/); tests skip when absent, unless CI=true")
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra)
+endif()
 
 add_library(Quad_domains INTERFACE)
 add_library(Quad_domains::Quad_domains ALIAS Quad_domains)

@@ -522,6 +522,13 @@ TEST(SharedMeshes, TableOfSources)
     EXPECT_EQ(g.number_of_singular_nodes(), e.singular);
     EXPECT_EQ(g.number_of_crossings(), e.crossings);
     EXPECT_EQ(g.number_of_patches(), e.patches);
+    // The tool says the same.
+    const auto r = quad_domains_test::run_tool("stats '" + dir + "/" + e.file + "' --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for(const std::string& kv : {"\"genus\": " + std::to_string(e.genus), "\"singular_nodes\": " + std::to_string(e.singular),
+                                "\"crossings\": " + std::to_string(e.crossings), "\"patches\": " + std::to_string(e.patches),
+                                "\"rectangular_patches\": " + std::to_string(e.singular > 0 ? e.patches : 0)})
+      EXPECT_NE(r.out.find(kv + ",\n"), std::string::npos) << kv << " in " << r.out;
     const std::size_t rectangles = check_graph(m, g);
     if(e.singular > 0) {
       EXPECT_EQ(rectangles, e.patches);
@@ -589,7 +596,9 @@ TEST(Tool, GraphObjListsSeparatricesOverInputVertices)
     EXPECT_TRUE(g.is_singular(vertex_descriptor(poly.back() - 1)));
     for(std::size_t i = 0; i + 1 < poly.size(); ++i) {
       EXPECT_TRUE(m.halfedge(vertex_descriptor(poly[i] - 1), vertex_descriptor(poly[i + 1] - 1)) != Mesh::null_halfedge());
-      if(i > 0) EXPECT_FALSE(g.is_singular(vertex_descriptor(poly[i] - 1)));
+      if(i > 0) {
+        EXPECT_FALSE(g.is_singular(vertex_descriptor(poly[i] - 1)));
+      }
     }
     edges += poly.size() - 1;
   }
