@@ -104,7 +104,7 @@ public:
 
   template <class EdgeIsConstrainedMap>
   Separatrix_graph(const PolygonMesh& mesh, std::vector<Halfedge_chain> separatrices, EdgeIsConstrainedMap ecm)
-    : mesh_(mesh), index_(mesh)
+    : mesh_(&mesh), index_(mesh)
   {
     build(std::move(separatrices), ecm);
   }
@@ -113,12 +113,21 @@ public:
     : Separatrix_graph(mesh, std::move(separatrices), CGAL::Static_boolean_property_map<edge_descriptor, false>())
   {}
 
-  // The graph refers to the mesh and to index vectors of its own: copying would be a trap.
+  // Graphs are large: move them, never copy by accident.
   Separatrix_graph(const Separatrix_graph&) = delete;
   Separatrix_graph& operator=(const Separatrix_graph&) = delete;
   Separatrix_graph(Separatrix_graph&&) = default;
+  Separatrix_graph& operator=(Separatrix_graph&&) = default;
 
-  const PolygonMesh& mesh() const { return mesh_; }
+  /// The separatrices as halfedge chains, as the constructor takes them.
+  std::vector<Halfedge_chain> halfedge_chains() const
+  {
+    std::vector<Halfedge_chain> c;
+    for(const Separatrix& s : separatrices_) c.push_back(s.halfedges);
+    return c;
+  }
+
+  const PolygonMesh& mesh() const { return *mesh_; }
   const Graph& graph() const { return graph_; }
   const internal::Mesh_indices<PolygonMesh>& indices() const { return index_; }
 
@@ -171,7 +180,7 @@ public:
   halfedge_descriptor dart_halfedge(std::size_t d) const
   {
     const Halfedge_chain& c = arc(d / 2).halfedges;
-    return is_forward_dart(d) ? c.front() : opposite(c.back(), mesh_);
+    return is_forward_dart(d) ? c.front() : opposite(c.back(), *mesh_);
   }
   /// The dart that leaves along `h`, or `none`.
   std::size_t dart_of_halfedge(halfedge_descriptor h) const { return halfedge_dart_[index_(h)]; }
@@ -189,7 +198,7 @@ public:
   std::size_t dart_left_patch(std::size_t d) const
   {
     const halfedge_descriptor h = dart_halfedge(d);
-    return is_border(h, mesh_) ? none : patch_of_face(face(h, mesh_));
+    return is_border(h, *mesh_) ? none : patch_of_face(face(h, *mesh_));
   }
   /// The rotation system as a Boost `PlanarEmbedding`: the arcs around each node, counter-clockwise.
   /// (`boost::planar_face_traversal` assumes no self-loop; split them first where there are some.)
@@ -235,7 +244,7 @@ private:
 
   bool is_cut(halfedge_descriptor h) const
   {
-    return halfedge_separatrix_[index_(h)] != none || is_border_edge(h, mesh_);
+    return halfedge_separatrix_[index_(h)] != none || is_border_edge(h, *mesh_);
   }
 
   template <class EdgeIsConstrainedMap>
@@ -245,7 +254,7 @@ private:
   void build_rotation();
   void build_patches();
 
-  const PolygonMesh& mesh_;
+  const PolygonMesh* mesh_;
   internal::Mesh_indices<PolygonMesh> index_;
   internal::Mesh_topology topology_;
   Graph graph_;
@@ -267,9 +276,9 @@ template <class PolygonMesh>
 template <class EdgeIsConstrainedMap>
 void Separatrix_graph<PolygonMesh>::build(std::vector<Halfedge_chain> chains, EdgeIsConstrainedMap ecm)
 {
-  topology_ = internal::compute_mesh_topology(mesh_, index_);
+  topology_ = internal::compute_mesh_topology(*mesh_, index_);
   irregular_.assign(index_.vertex_bound(), 0);
-  for(vertex_descriptor v : vertices(mesh_)) irregular_[index_(v)] = internal::is_irregular(v, mesh_) ? 1 : 0;
+  for(vertex_descriptor v : vertices(*mesh_)) irregular_[index_(v)] = internal::is_irregular(v, *mesh_) ? 1 : 0;
 
   halfedge_separatrix_.assign(index_.halfedge_bound(), none);
   separatrices_.resize(chains.size());
@@ -278,9 +287,9 @@ void Separatrix_graph<PolygonMesh>::build(std::vector<Halfedge_chain> chains, Ed
     bool boundary = true, crease = true;
     for(halfedge_descriptor h : chains[s]) {
       CGAL_precondition_msg(halfedge_separatrix_[index_(h)] == none, "R1: an edge carries two separatrices");
-      halfedge_separatrix_[index_(h)] = halfedge_separatrix_[index_(opposite(h, mesh_))] = s;
-      boundary = boundary && is_border_edge(h, mesh_);
-      crease = crease && get(ecm, edge(h, mesh_));
+      halfedge_separatrix_[index_(h)] = halfedge_separatrix_[index_(opposite(h, *mesh_))] = s;
+      boundary = boundary && is_border_edge(h, *mesh_);
+      crease = crease && get(ecm, edge(h, *mesh_));
     }
     separatrices_[s].on_boundary = boundary;
     separatrices_[s].on_crease = crease;
@@ -298,16 +307,16 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
   // Passages through each vertex, and chain ends: every chain end is a node.
   std::vector<unsigned char> passages(index_.vertex_bound(), 0), is_end(index_.vertex_bound(), 0);
   for(const Halfedge_chain& c : chains) {
-    is_end[index_(source(c.front(), mesh_))] = 1;
-    is_end[index_(target(c.back(), mesh_))] = 1;
+    is_end[index_(source(c.front(), *mesh_))] = 1;
+    is_end[index_(target(c.back(), *mesh_))] = 1;
     for(std::size_t i = 0; i + 1 < c.size(); ++i) {
-      unsigned char& p = passages[index_(target(c[i], mesh_))];
+      unsigned char& p = passages[index_(target(c[i], *mesh_))];
       CGAL_precondition_msg(p < 2, "R3: more than two separatrix passages at a vertex");
       ++p;
     }
   }
   node_of_vertex_.assign(index_.vertex_bound(), none);
-  for(vertex_descriptor v : vertices(mesh_)) {
+  for(vertex_descriptor v : vertices(*mesh_)) {
     const std::size_t i = index_(v);
     Node_kind kind;
     if(irregular_[i]) {
@@ -316,12 +325,12 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
     } else if(passages[i] == 2) {
       kind = Node_kind::crossing;
     } else if(is_end[i]) {
-      CGAL_precondition_msg(bool(is_border(v, mesh_)), "a separatrix ends at a regular interior vertex");
+      CGAL_precondition_msg(bool(is_border(v, *mesh_)), "a separatrix ends at a regular interior vertex");
       kind = Node_kind::boundary;
     } else {
       continue;
     }
-    node_of_vertex_[i] = add_vertex(Node{v, kind, internal::valence(v, mesh_)}, graph_);
+    node_of_vertex_[i] = add_vertex(Node{v, kind, internal::valence(v, *mesh_)}, graph_);
   }
 }
 
@@ -330,18 +339,18 @@ void Separatrix_graph<PolygonMesh>::build_arcs(const std::vector<Halfedge_chain>
 {
   halfedge_arc_.assign(index_.halfedge_bound(), none);
   for(std::size_t s = 0; s < chains.size(); ++s) {
-    std::size_t from = node_of_vertex_[index_(source(chains[s].front(), mesh_))];
+    std::size_t from = node_of_vertex_[index_(source(chains[s].front(), *mesh_))];
     Arc a;
     for(halfedge_descriptor h : chains[s]) {
       a.halfedges.push_back(h);
-      const std::size_t to = node_of_vertex_[index_(target(h, mesh_))];
+      const std::size_t to = node_of_vertex_[index_(target(h, *mesh_))];
       if(to == none) continue;
       a.source_node = from;
       a.target_node = to;
       a.separatrix = s;
       a.index = arcs_.size();
       for(halfedge_descriptor g : a.halfedges)
-        halfedge_arc_[index_(g)] = halfedge_arc_[index_(opposite(g, mesh_))] = a.index;
+        halfedge_arc_[index_(g)] = halfedge_arc_[index_(opposite(g, *mesh_))] = a.index;
       separatrices_[s].arcs.push_back(a.index);
       arcs_.push_back(add_edge(node_descriptor(from), node_descriptor(to), a, graph_).first);
       a = Arc();
@@ -363,7 +372,7 @@ void Separatrix_graph<PolygonMesh>::build_rotation()
   for(std::size_t n = 0; n < number_of_nodes(); ++n) {
     // Counter-clockwise around the vertex: the next outgoing halfedge is opposite(prev(h)),
     // sweeping face(h) (faces are counter-clockwise, on the left of their halfedges).
-    const halfedge_descriptor start = opposite(halfedge(node(n).vertex, mesh_), mesh_);
+    const halfedge_descriptor start = opposite(halfedge(node(n).vertex, *mesh_), *mesh_);
     halfedge_descriptor h = start;
     do {
       const std::size_t d = halfedge_dart_[index_(h)];
@@ -372,7 +381,7 @@ void Separatrix_graph<PolygonMesh>::build_rotation()
         rotation_[n].push_back(d);
         embedding_[n].push_back(arcs_[arc_of_dart(d)]);
       }
-      h = opposite(prev(h, mesh_), mesh_);
+      h = opposite(prev(h, *mesh_), *mesh_);
     } while(h != start);
   }
 }
@@ -383,7 +392,7 @@ void Separatrix_graph<PolygonMesh>::build_patches()
   // Faces connected across edges that carry no separatrix.
   face_patch_.assign(index_.face_bound(), none);
   std::vector<face_descriptor> stack;
-  for(face_descriptor f : faces(mesh_)) {
+  for(face_descriptor f : faces(*mesh_)) {
     if(face_patch_[index_(f)] != none) continue;
     const std::size_t p = patches_.size();
     patches_.emplace_back();
@@ -393,9 +402,9 @@ void Separatrix_graph<PolygonMesh>::build_patches()
       const face_descriptor g = stack.back();
       stack.pop_back();
       ++patches_[p].faces;
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, mesh_), mesh_)) {
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, *mesh_), *mesh_)) {
         if(is_cut(h)) continue;
-        const face_descriptor n = face(opposite(h, mesh_), mesh_);
+        const face_descriptor n = face(opposite(h, *mesh_), *mesh_);
         if(face_patch_[index_(n)] == none) {
           face_patch_[index_(n)] = p;
           stack.push_back(n);
@@ -425,17 +434,17 @@ void Separatrix_graph<PolygonMesh>::build_patches()
   // without any cut edge is one wedge.
   std::vector<long> twice_edges(patches_.size(), 0), wedges(patches_.size(), 0);
   std::vector<char> vertex_cut(index_.vertex_bound(), 0);
-  for(halfedge_descriptor h : halfedges(mesh_)) {
-    if(is_cut(h)) vertex_cut[index_(target(h, mesh_))] = 1;
-    if(is_border(h, mesh_)) continue;
-    const std::size_t p = face_patch_[index_(face(h, mesh_))];
+  for(halfedge_descriptor h : halfedges(*mesh_)) {
+    if(is_cut(h)) vertex_cut[index_(target(h, *mesh_))] = 1;
+    if(is_border(h, *mesh_)) continue;
+    const std::size_t p = face_patch_[index_(face(h, *mesh_))];
     twice_edges[p] += is_cut(h) ? 2 : 1;
     if(is_cut(h)) ++wedges[p];
   }
-  for(vertex_descriptor v : vertices(mesh_)) {
-    const halfedge_descriptor h = halfedge(v, mesh_);
+  for(vertex_descriptor v : vertices(*mesh_)) {
+    const halfedge_descriptor h = halfedge(v, *mesh_);
     if(h == GT::null_halfedge() || vertex_cut[index_(v)]) continue;
-    const std::size_t p = face_patch_[index_(face(h, mesh_))];
+    const std::size_t p = face_patch_[index_(face(h, *mesh_))];
     ++wedges[p];
     if(irregular_[index_(v)]) ++patches_[p].singular_inside;
   }

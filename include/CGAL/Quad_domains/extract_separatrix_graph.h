@@ -55,10 +55,10 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
   typedef boost::graph_traits<PolygonMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef typename GT::edge_descriptor edge_descriptor;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
 
-  const auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+  const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
                                     CGAL::Static_boolean_property_map<edge_descriptor, false>());
 
   const internal::Mesh_indices<PolygonMesh> index(mesh);

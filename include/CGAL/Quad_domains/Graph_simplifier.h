@@ -1,0 +1,284 @@
+// Simplification of the separatrix graph by cycles of moves (Sec. 3.3-3.7).
+#ifndef CGAL_QUAD_DOMAINS_GRAPH_SIMPLIFIER_H
+#define CGAL_QUAD_DOMAINS_GRAPH_SIMPLIFIER_H
+
+#include <CGAL/Quad_domains/Separatrix_energy.h>
+#include <CGAL/Quad_domains/internal/Path_search.h>
+#include <CGAL/Quad_domains/internal/Separatrix_layout.h>
+#include <CGAL/Quad_domains/parameters.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+
+/// What a simplification did.
+struct Simplification_statistics
+{
+  std::size_t cycles = 0;         ///< successful cycles (each lowers the energy)
+  std::size_t failed_openings = 0; ///< opening moves whose search found no closed cycle
+  std::size_t moves = 0;          ///< moves performed, including those rolled back
+  std::size_t rollbacks = 0;      ///< moves undone by the depth-first search (Sec. 3.6)
+  std::size_t path_searches = 0;  ///< mesh-level searches for new separatrices
+  std::size_t rejected_as_seen = 0; ///< moves rejected by the configuration table
+  std::size_t cycle_budget_hits = 0; ///< searches cut by `moves_per_cycle`
+  bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
+  double energy_before = 0, energy_after = 0;
+  double drift_before = 0, drift_after = 0;
+  double seconds = 0;
+};
+
+/// The state handed to a `cycle_visitor` after each successful cycle.
+struct Cycle_report
+{
+  std::size_t cycle;
+  double energy;
+  std::size_t separatrices;
+};
+
+namespace internal {
+
+template <class PolygonMesh>
+class Graph_simplifier
+{
+  typedef Separatrix_layout<PolygonMesh> Layout;
+  typedef typename Layout::Id Id;
+  typedef typename Layout::Chain Chain;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef Move_candidate<PolygonMesh> Candidate;
+  static constexpr Id none = Layout::none;
+  // Energies are sums of many edge terms; a change below this is no change (Sec. 3.4: strictly negative).
+  static constexpr double energy_tolerance = 1e-7;
+
+public:
+  struct Settings
+  {
+    std::size_t moves_per_cycle = 200;
+    std::size_t max_moves = std::numeric_limits<std::size_t>::max();
+    double time_limit = std::numeric_limits<double>::infinity();
+    Opening_scan opening_scan = Opening_scan::restart;
+    Configuration_memory memory = Configuration_memory::whole_run;
+    std::function<void(const std::vector<Chain>&, const Cycle_report&)> cycle_visitor;
+    std::function<void(const Cycle_report&)> progress;
+  };
+
+  Graph_simplifier(Layout& layout, const Settings& settings)
+    : layout_(layout), search_(layout), settings_(settings)
+  {}
+
+  Simplification_statistics run()
+  {
+    const auto start = std::chrono::steady_clock::now();
+    start_ = start;
+    stats_ = Simplification_statistics();
+    stats_.energy_before = layout_.total_energy();
+    stats_.drift_before = layout_.total_measure().drift;
+    remember();
+
+    std::size_t resume_at = 0;
+    for(;;) {
+      std::vector<Id> openings = opening_order();
+      bool success = false;
+      const std::size_t first = settings_.opening_scan == Opening_scan::resume ? resume_at % (std::max<std::size_t>)(openings.size(), 1) : 0;
+      for(std::size_t i = 0; i < openings.size() && !stats_.budget_exhausted; ++i) {
+        const std::size_t at = (first + i) % openings.size();
+        if(try_cycle(openings[at])) {
+          success = true;
+          resume_at = at;
+          break;
+        }
+        ++stats_.failed_openings;
+      }
+      if(!success || stats_.budget_exhausted) break;
+      ++stats_.cycles;
+      const Cycle_report report{stats_.cycles, layout_.total_energy(), layout_.alive_count()};
+      if(settings_.progress) settings_.progress(report);
+      if(settings_.cycle_visitor) settings_.cycle_visitor(alive_chains(), report);
+      if(settings_.memory == Configuration_memory::per_cycle) {
+        seen_.clear();
+        remember();
+      }
+    }
+    stats_.energy_after = layout_.total_energy();
+    stats_.drift_after = layout_.total_measure().drift;
+    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return stats_;
+  }
+
+  std::vector<Chain> alive_chains() const
+  {
+    std::vector<Chain> chains;
+    for(Id s = 0; s < layout_.number_of_separatrices(); ++s)
+      if(layout_.separatrix(s).alive) chains.push_back(layout_.separatrix(s).halfedges);
+    return chains;
+  }
+
+private:
+  // One applied move, enough to undo it.
+  struct Applied
+  {
+    Id deleted = none; // killed by the move (opening, continuation)
+    Id created = none; // added by the move (continuation, closing)
+    halfedge_descriptor open[2];
+  };
+
+  // Opening moves, the most energetic separatrix first: the largest decrease (Sec. 3.4).
+  std::vector<Id> opening_order() const
+  {
+    std::vector<Id> ids;
+    for(Id s = 0; s < layout_.number_of_separatrices(); ++s)
+      if(layout_.separatrix(s).alive && !layout_.separatrix(s).frozen) ids.push_back(s);
+    std::stable_sort(ids.begin(), ids.end(), [&](Id a, Id b) {
+      return layout_.separatrix(a).energy > layout_.separatrix(b).energy;
+    });
+    return ids;
+  }
+
+  bool out_of_budget()
+  {
+    if(stats_.moves >= settings_.max_moves) stats_.budget_exhausted = true;
+    if(std::isfinite(settings_.time_limit) && (stats_.moves & 15) == 0 &&
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > settings_.time_limit)
+      stats_.budget_exhausted = true;
+    return stats_.budget_exhausted;
+  }
+
+  // A configuration is rejected when seen before with lower or equal energy (Sec. 3.6).
+  bool seen_no_worse(double energy) const
+  {
+    const auto it = seen_.find(layout_.configuration_hash());
+    return it != seen_.end() && it->second <= energy + energy_tolerance;
+  }
+  void remember()
+  {
+    double& e = seen_.emplace(layout_.configuration_hash(), std::numeric_limits<double>::infinity()).first->second;
+    e = (std::min)(e, layout_.total_energy());
+  }
+
+  bool try_cycle(Id opening)
+  {
+    if(out_of_budget()) return false;
+    cycle_start_energy_ = layout_.total_energy();
+    cycle_moves_ = 0;
+    const std::size_t count_before = layout_.number_of_separatrices();
+    Applied a;
+    a.deleted = opening;
+    a.open[0] = layout_.first_port(opening);
+    a.open[1] = layout_.last_port(opening);
+    layout_.kill(opening);
+    if(seen_no_worse(layout_.total_energy())) {
+      ++stats_.rejected_as_seen;
+      layout_.revive(opening);
+      return false;
+    }
+    ++stats_.moves;
+    ++cycle_moves_;
+    remember();
+    std::vector<Applied> stack{a};
+    if(depth_first(stack)) {
+      // Separatrices created and deleted again inside the cycle stay dead in the layout; that
+      // only costs memory until the next compaction.
+      return true;
+    }
+    undo(stack.back());
+    layout_.truncate(count_before);
+    return false;
+  }
+
+  // Sec. 3.4-3.6: list the valid moves from the two open ports; a valid closing move is
+  // taken at once; else the continuations, best resulting cycle energy first, depth first,
+  // undoing each that leads nowhere.
+  bool depth_first(std::vector<Applied>& stack)
+  {
+    if(out_of_budget()) return false;
+    if(cycle_moves_ >= settings_.moves_per_cycle) {
+      ++stats_.cycle_budget_hits;
+      return false;
+    }
+    const halfedge_descriptor open0 = stack.back().open[0], open1 = stack.back().open[1];
+    const double budget = cycle_start_energy_ - layout_.total_energy(); // minus the cycle's change
+    std::vector<Candidate> candidates;
+    search_.search(open0, open1, budget, candidates);
+    search_.search(open1, open0, budget, candidates);
+    stats_.path_searches += 2;
+
+    // Resulting total energy of each move.
+    auto result_energy = [&](const Candidate& c) {
+      return layout_.total_energy() + c.energy - (c.deleted == none ? 0.0 : layout_.separatrix(c.deleted).energy);
+    };
+    std::vector<std::size_t> order(candidates.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const bool ca = candidates[a].deleted == none, cb = candidates[b].deleted == none;
+      if(ca != cb) return ca; // closing moves first
+      return result_energy(candidates[a]) < result_energy(candidates[b]);
+    });
+
+    for(std::size_t i : order) {
+      const Candidate& c = candidates[i];
+      if(!(result_energy(c) < cycle_start_energy_ - energy_tolerance)) continue;
+      if(c.deleted != none && !layout_.separatrix(c.deleted).alive) continue;
+      const bool closing = c.deleted == none;
+      Applied a = apply(c, open0, open1);
+      if(seen_no_worse(layout_.total_energy())) {
+        ++stats_.rejected_as_seen;
+        undo(a);
+        continue;
+      }
+      ++stats_.moves;
+      ++cycle_moves_;
+      remember();
+      stack.push_back(a);
+      if(closing) return true;
+      if(depth_first(stack)) return true;
+      undo(stack.back());
+      stack.pop_back();
+      ++stats_.rollbacks;
+      if(stats_.budget_exhausted || cycle_moves_ >= settings_.moves_per_cycle) return false;
+    }
+    return false;
+  }
+
+  Applied apply(const Candidate& c, halfedge_descriptor open0, halfedge_descriptor open1)
+  {
+    Applied a;
+    const halfedge_descriptor other = c.from == open0 ? open1 : open0;
+    if(c.deleted != none) {
+      a.deleted = c.deleted;
+      const halfedge_descriptor freed =
+          layout_.first_port(c.deleted) == c.to ? layout_.last_port(c.deleted) : layout_.first_port(c.deleted);
+      layout_.kill(c.deleted);
+      a.open[0] = other;
+      a.open[1] = freed;
+    }
+    a.created = layout_.add(c.path);
+    return a;
+  }
+
+  void undo(const Applied& a)
+  {
+    if(a.created != none) layout_.kill(a.created);
+    if(a.deleted != none) layout_.revive(a.deleted);
+  }
+
+  Layout& layout_;
+  Path_search<PolygonMesh> search_;
+  Settings settings_;
+  Simplification_statistics stats_;
+  std::unordered_map<std::uint64_t, double> seen_;
+  std::chrono::steady_clock::time_point start_;
+  double cycle_start_energy_ = 0;
+  std::size_t cycle_moves_ = 0;
+};
+
+} // namespace internal
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,249 @@
+// The mesh-level search for new separatrices (Sec. 3.3, 3.5, 3.8): from an open port, the
+// least-energy chain of edges to each port it can connect to under R1-R4 (DESIGN.md section 2).
+//
+// A chain is a staircase: F steps along the port's direction, and single S steps to one fixed
+// side (monotone drift), each followed by the turn back; it starts and ends with an F step. It
+// shares no edge with another separatrix, turns only at vertices no other separatrix passes,
+// goes straight through a vertex at most one other separatrix crosses, and never through a
+// singular vertex. Continuations end at a port used by a separatrix that the move deletes:
+// that separatrix (the path's tag) counts as gone, but only one may (DESIGN.md, first trap).
+#ifndef CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
+#define CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
+
+#include <CGAL/Quad_domains/internal/Separatrix_layout.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+namespace internal {
+
+template <class PolygonMesh>
+struct Move_candidate
+{
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename Separatrix_layout<PolygonMesh>::Id Id;
+
+  halfedge_descriptor from; // the open port the new separatrix leaves by
+  halfedge_descriptor to;   // the port it enters: its last halfedge is opposite(to)
+  Id deleted;               // the separatrix a continuation deletes; none for a closing move
+  std::vector<halfedge_descriptor> path;
+  double energy = 0;        // of the new separatrix
+};
+
+template <class PolygonMesh>
+class Path_search
+{
+  typedef Separatrix_layout<PolygonMesh> Layout;
+  typedef typename Layout::Id Id;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  static constexpr Id none = Layout::none;
+
+public:
+  typedef Move_candidate<PolygonMesh> Candidate;
+
+  /// `labels_per_state`: how many times a search state may be settled, so that when the best
+  /// path to a target crosses itself badly the next best one is still found (second trap).
+  explicit Path_search(const Layout& layout, unsigned labels_per_state = 3)
+    : layout_(&layout), mesh_(&layout.mesh()), labels_per_state_(labels_per_state)
+  {}
+
+  /// Appends to `out` the best path from open port `from` to each port it can reach: the other
+  /// open port `other_open` (a closing move; pass a null halfedge for none) if the path costs
+  /// less than `budget`, and every port of a deletable separatrix s (a continuation) if the
+  /// path costs less than E(s) + budget. `budget` is minus the energy change of the cycle so
+  /// far, so a move is valid when the cycle stays strictly below its starting energy.
+  void search(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out)
+  {
+    labels_.clear();
+    settled_.clear();
+    found_.clear();
+    queue_ = Queue();
+    double max_tag_energy = 0;
+    for(Id s = 0; s < layout_->number_of_separatrices(); ++s)
+      if(layout_->separatrix(s).alive && !layout_->separatrix(s).frozen)
+        max_tag_energy = (std::max)(max_tag_energy, layout_->separatrix(s).energy);
+    untagged_bound_ = budget + max_tag_energy;
+    budget_ = budget;
+    from_ = from;
+    other_open_ = other_open;
+
+    push(Label{layout_->energy_model().cost_along(from), from, std::uint32_t(-1), none, 0, 0});
+    while(!queue_.empty()) {
+      const auto top = queue_.top();
+      queue_.pop();
+      const Label label = labels_[top.second];
+      unsigned char& times = settled_[key(label)];
+      if(times >= labels_per_state_) continue;
+      ++times;
+      const vertex_descriptor x = target(label.h, *mesh_);
+      if(layout_->is_singular(x)) {
+        if(label.transverse == 0) accept(top.second, out);
+        continue;
+      }
+      if(is_border(x, *mesh_)) continue; // boundaries: a later stage
+      expand(top.second);
+    }
+  }
+
+private:
+  struct Label
+  {
+    double cost;
+    halfedge_descriptor h;  // last halfedge of the path
+    std::uint32_t parent;   // label index, -1 at the start
+    Id tag;                 // the one separatrix the path may overlap (deleted by the move)
+    unsigned char transverse; // 1 if h is an S step
+    unsigned char side;       // 0: no drift yet, 1: left, 2: right
+  };
+  typedef std::pair<double, std::uint32_t> Entry;
+  typedef std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Queue;
+
+  std::uint64_t key(const Label& l) const
+  {
+    const std::uint64_t h = layout_->indices()(l.h);
+    return ((std::uint64_t(l.tag) + 1) << 34) ^ (h << 3) ^ (std::uint64_t(l.transverse) << 2) ^ l.side;
+  }
+
+  double bound(Id tag) const { return tag == none ? untagged_bound_ : layout_->separatrix(tag).energy + budget_; }
+
+  void push(const Label& l)
+  {
+    if(!(l.cost < bound(l.tag))) return;
+    labels_.push_back(l);
+    queue_.emplace(l.cost, std::uint32_t(labels_.size() - 1));
+  }
+
+  void expand(std::uint32_t li)
+  {
+    const Label l = labels_[li];
+    auto go = [&](halfedge_descriptor out, bool transverse, unsigned char side) {
+      Id tags[2];
+      const int n = successor_tags(l.h, out, out == layout_->straight(l.h), l.tag, tags);
+      const double cost = l.cost + (transverse ? layout_->energy_model().cost_across(out)
+                                               : layout_->energy_model().cost_along(out));
+      for(int i = 0; i < n; ++i) push(Label{cost, out, li, tags[i], (unsigned char)(transverse ? 1 : 0), side});
+    };
+    if(l.transverse) {
+      // After an S step, the turn back to the reference direction (the opposite turn).
+      go(l.side == 1 ? layout_->right_turn(l.h) : layout_->left_turn(l.h), false, l.side);
+    } else {
+      go(layout_->straight(l.h), false, l.side);
+      if(l.side != 2) go(layout_->left_turn(l.h), true, 1);
+      if(l.side != 1) go(layout_->right_turn(l.h), true, 2);
+    }
+  }
+
+  // Which tags a step from `in` to `out` at vertex target(in) can carry: 0 when the step
+  // breaks R1-R3 whatever is deleted, else the tag after it (two choices when the step goes
+  // straight through a crossing: either of its separatrices may be the deleted one).
+  int successor_tags(halfedge_descriptor in, halfedge_descriptor out, bool straight, Id tag, Id tags[2]) const
+  {
+    Id must = none;
+    auto need_gone = [&](Id s) {
+      if(s == tag) return true;
+      if(tag != none) return false;
+      if(must == none) must = s;
+      return must == s;
+    };
+    const Id owner = layout_->edge_owner(out);
+    if(owner != none && !need_gone(owner)) return 0;
+    const vertex_descriptor w = target(in, *mesh_);
+    const auto& p = layout_->passages(w);
+    const std::size_t n = layout_->passage_count(w);
+    for(std::size_t i = 0; i < n; ++i)
+      if((!straight || !p[i].straight) && !need_gone(p[i].separatrix)) return 0;
+    const Id chosen = tag != none ? tag : must;
+    if(straight && n == 2 && p[0].separatrix != chosen && p[1].separatrix != chosen) {
+      // A crossing already: going straight through it needs one of its two separatrices gone.
+      if(chosen != none) return 0;
+      int k = 0;
+      for(Id s : {p[0].separatrix, p[1].separatrix})
+        if(!layout_->separatrix(s).frozen && (k == 0 || tags[0] != s)) tags[k++] = s;
+      return k;
+    }
+    if(chosen != none && layout_->separatrix(chosen).frozen) return 0;
+    tags[0] = chosen;
+    return 1;
+  }
+
+  void accept(std::uint32_t li, std::vector<Candidate>& out)
+  {
+    const Label& l = labels_[li];
+    const halfedge_descriptor port = opposite(l.h, *mesh_);
+    Id deleted = none;
+    if(l.tag == none) {
+      if(port != other_open_) return;
+    } else {
+      if(layout_->port_owner(port) != l.tag) return;
+      deleted = l.tag;
+    }
+    if(found_.count(port)) return;
+    std::vector<halfedge_descriptor> path;
+    for(std::uint32_t i = li; i != std::uint32_t(-1); i = labels_[i].parent) path.push_back(labels_[i].h);
+    std::reverse(path.begin(), path.end());
+    if(!consistent_with_itself(path, deleted)) return;
+    found_.emplace(port, true);
+    out.push_back(Candidate{from_, port, deleted, std::move(path), l.cost});
+  }
+
+  // The search checks each step against the other separatrices only; here the path is checked
+  // against itself: no edge twice, and a vertex it passes twice is a clean crossing of two of
+  // its own straight passages, with no other separatrix there (DESIGN.md, second trap).
+  bool consistent_with_itself(const std::vector<halfedge_descriptor>& path, Id deleted)
+  {
+    visits_.clear();
+    edges_.clear();
+    for(std::size_t i = 0; i < path.size(); ++i) {
+      const std::size_t e = (std::min)(layout_->indices()(path[i]), layout_->indices()(opposite(path[i], *mesh_)));
+      edges_.push_back(e);
+      if(i + 1 < path.size())
+        visits_.emplace_back(layout_->indices()(target(path[i], *mesh_)), path[i + 1] == layout_->straight(path[i]));
+    }
+    std::sort(edges_.begin(), edges_.end());
+    if(std::adjacent_find(edges_.begin(), edges_.end()) != edges_.end()) return false;
+    std::vector<std::pair<std::size_t, bool>> sorted = visits_;
+    std::sort(sorted.begin(), sorted.end());
+    for(std::size_t i = 0; i + 1 < sorted.size(); ++i) {
+      if(sorted[i].first != sorted[i + 1].first) continue;
+      if(i + 2 < sorted.size() && sorted[i + 2].first == sorted[i].first) return false; // three passages
+      if(!sorted[i].second || !sorted[i + 1].second) return false;                       // a turn shared
+      const vertex_descriptor w = target(path[index_of_visit(sorted[i].first, path)], *mesh_);
+      const auto& p = layout_->passages(w);
+      for(std::size_t j = 0; j < layout_->passage_count(w); ++j)
+        if(p[j].separatrix != deleted) return false;
+    }
+    return true;
+  }
+
+  std::size_t index_of_visit(std::size_t vertex_index, const std::vector<halfedge_descriptor>& path) const
+  {
+    for(std::size_t i = 0; i < path.size(); ++i)
+      if(layout_->indices()(target(path[i], *mesh_)) == vertex_index) return i;
+    return 0;
+  }
+
+  const Layout* layout_;
+  const PolygonMesh* mesh_;
+  unsigned labels_per_state_;
+  double untagged_bound_ = 0, budget_ = 0;
+  halfedge_descriptor from_, other_open_;
+  std::vector<Label> labels_;
+  std::unordered_map<std::uint64_t, unsigned char> settled_;
+  std::map<halfedge_descriptor, bool> found_;
+  Queue queue_;
+  std::vector<std::pair<std::size_t, bool>> visits_;
+  std::vector<std::size_t> edges_;
+};
+
+} // namespace internal
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif

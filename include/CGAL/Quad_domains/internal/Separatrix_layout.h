@@ -1,0 +1,211 @@
+// The separatrices laid on the mesh while the graph is simplified: which separatrix owns each
+// edge, the passages through each vertex (for R1-R3 of DESIGN.md section 2), which port each
+// separatrix uses, and the hash of the pairing of ports (Sec. 3.6).
+#ifndef CGAL_QUAD_DOMAINS_INTERNAL_SEPARATRIX_LAYOUT_H
+#define CGAL_QUAD_DOMAINS_INTERNAL_SEPARATRIX_LAYOUT_H
+
+#include <CGAL/Quad_domains/Separatrix_energy.h>
+#include <CGAL/Quad_domains/internal/Mesh_indices.h>
+
+#include <CGAL/assertions.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+namespace internal {
+
+inline std::uint64_t mix64(std::uint64_t x)
+{
+  // splitmix64 finalizer: a well-spread hash of port ids, for Zobrist-style XOR hashing.
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+template <class PolygonMesh>
+class Separatrix_layout
+{
+  typedef boost::graph_traits<PolygonMesh> GT;
+
+public:
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef std::vector<halfedge_descriptor> Chain;
+  typedef std::uint32_t Id;
+  static constexpr Id none = Id(-1);
+
+  struct Separatrix
+  {
+    Chain halfedges;
+    Separatrix_measure measure;
+    double energy = 0;
+    bool alive = false;
+    bool frozen = false; // on a crease, in freeze mode: no move deletes it
+  };
+
+  // One passage of a separatrix through a vertex: straight (in and out opposite) or turning.
+  struct Passage
+  {
+    Id separatrix = none;
+    bool straight = true;
+  };
+
+  Separatrix_layout(const PolygonMesh& mesh, const Mesh_indices<PolygonMesh>& index,
+                    const Separatrix_energy<PolygonMesh>& energy)
+    : mesh_(&mesh), index_(&index), energy_(&energy),
+      edge_owner_(index.halfedge_bound(), none), port_owner_(index.halfedge_bound(), none),
+      passages_(index.vertex_bound()), singular_(index.vertex_bound(), 0)
+  {
+    for(vertex_descriptor v : vertices(mesh)) {
+      singular_[index(v)] = is_irregular(v, mesh) ? 1 : 0;
+      if(singular_[index(v)])
+        for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) hash_ ^= port_hash(h); // all open
+    }
+  }
+
+  const PolygonMesh& mesh() const { return *mesh_; }
+  const Mesh_indices<PolygonMesh>& indices() const { return *index_; }
+  const Separatrix_energy<PolygonMesh>& energy_model() const { return *energy_; }
+
+  bool is_singular(vertex_descriptor v) const { return singular_[(*index_)(v)] != 0; }
+  Id edge_owner(halfedge_descriptor h) const { return edge_owner_[(*index_)(h)]; }
+  /// The separatrix leaving by port `h`, or `none` when the port is open.
+  Id port_owner(halfedge_descriptor h) const { return port_owner_[(*index_)(h)]; }
+  const std::array<Passage, 2>& passages(vertex_descriptor v) const { return passages_[(*index_)(v)].p; }
+  std::size_t passage_count(vertex_descriptor v) const { return passages_[(*index_)(v)].n; }
+
+  std::size_t number_of_separatrices() const { return separatrices_.size(); }
+  const Separatrix& separatrix(Id s) const { return separatrices_[s]; }
+  /// The port at each end: the first halfedge, and the opposite of the last one.
+  halfedge_descriptor first_port(Id s) const { return separatrices_[s].halfedges.front(); }
+  halfedge_descriptor last_port(Id s) const { return opposite(separatrices_[s].halfedges.back(), *mesh_); }
+
+  double total_energy() const { return total_energy_; }
+  Separatrix_measure total_measure() const
+  {
+    Separatrix_measure m;
+    for(const Separatrix& s : separatrices_)
+      if(s.alive) m += s.measure;
+    return m;
+  }
+  std::size_t alive_count() const { return alive_; }
+  /// XOR of a hash per pair of connected ports and per open port (Sec. 3.6).
+  std::uint64_t configuration_hash() const { return hash_; }
+
+  /// Lays a new separatrix; returns its id.
+  Id add(Chain chain, bool frozen = false)
+  {
+    const Id s = Id(separatrices_.size());
+    separatrices_.emplace_back();
+    separatrices_[s].halfedges = std::move(chain);
+    separatrices_[s].measure = energy_->measure(separatrices_[s].halfedges);
+    separatrices_[s].energy = separatrices_[s].measure.energy(energy_->k());
+    separatrices_[s].frozen = frozen;
+    revive(s);
+    return s;
+  }
+
+  /// Takes separatrix `s` off the mesh (its ports become open); `revive` puts it back.
+  void kill(Id s)
+  {
+    Separatrix& sep = separatrices_[s];
+    CGAL_precondition(sep.alive);
+    sep.alive = false;
+    --alive_;
+    total_energy_ -= sep.energy;
+    for(halfedge_descriptor h : sep.halfedges) edge_owner_[(*index_)(h)] = edge_owner_[(*index_)(opposite(h, *mesh_))] = none;
+    for_each_passage(sep.halfedges, [&](vertex_descriptor v, bool) {
+      Vertex_passages& vp = passages_[(*index_)(v)];
+      CGAL_assertion(vp.n > 0 && (vp.p[0].separatrix == s || vp.p[vp.n - 1].separatrix == s));
+      if(vp.n == 2 && vp.p[0].separatrix == s) vp.p[0] = vp.p[1];
+      --vp.n;
+    });
+    set_port(first_port(s), none);
+    set_port(last_port(s), none);
+    toggle_hash(s);
+  }
+
+  void revive(Id s)
+  {
+    Separatrix& sep = separatrices_[s];
+    CGAL_precondition(!sep.alive);
+    sep.alive = true;
+    ++alive_;
+    total_energy_ += sep.energy;
+    for(halfedge_descriptor h : sep.halfedges) {
+      CGAL_assertion(edge_owner_[(*index_)(h)] == none);
+      edge_owner_[(*index_)(h)] = edge_owner_[(*index_)(opposite(h, *mesh_))] = s;
+    }
+    for_each_passage(sep.halfedges, [&](vertex_descriptor v, bool straight) {
+      Vertex_passages& vp = passages_[(*index_)(v)];
+      CGAL_assertion(vp.n < 2);
+      vp.p[vp.n++] = Passage{s, straight};
+    });
+    set_port(first_port(s), s);
+    set_port(last_port(s), s);
+    toggle_hash(s);
+  }
+
+  /// Removes the separatrices added last, down to `count` (they must be dead).
+  void truncate(std::size_t count)
+  {
+    while(separatrices_.size() > count) {
+      CGAL_precondition(!separatrices_.back().alive);
+      separatrices_.pop_back();
+    }
+  }
+
+  /// Calls `f(vertex, straight)` for every interior vertex of `chain`.
+  template <class F>
+  void for_each_passage(const Chain& chain, const F& f) const
+  {
+    for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+      f(target(chain[i], *mesh_), chain[i + 1] == straight(chain[i]));
+  }
+
+  halfedge_descriptor straight(halfedge_descriptor h) const { return next(opposite(next(h, *mesh_), *mesh_), *mesh_); }
+  halfedge_descriptor left_turn(halfedge_descriptor h) const { return next(h, *mesh_); }
+  halfedge_descriptor right_turn(halfedge_descriptor h) const { return opposite(prev(opposite(h, *mesh_), *mesh_), *mesh_); }
+
+  std::uint64_t port_hash(halfedge_descriptor h) const { return mix64(2 * std::uint64_t((*index_)(h)) + 1); }
+  std::uint64_t pair_hash(halfedge_descriptor a, halfedge_descriptor b) const
+  {
+    std::uint64_t x = (*index_)(a), y = (*index_)(b);
+    if(x > y) std::swap(x, y);
+    return mix64((x << 32) ^ y ^ 0x5bd1e995ULL);
+  }
+
+private:
+  struct Vertex_passages
+  {
+    std::array<Passage, 2> p;
+    unsigned char n = 0;
+  };
+
+  void set_port(halfedge_descriptor h, Id s) { port_owner_[(*index_)(h)] = s; }
+
+  // The terms of a separatrix in the hash: its pair in, its two ports no longer open (or back).
+  void toggle_hash(Id s) { hash_ ^= pair_hash(first_port(s), last_port(s)) ^ port_hash(first_port(s)) ^ port_hash(last_port(s)); }
+
+  const PolygonMesh* mesh_;
+  const Mesh_indices<PolygonMesh>* index_;
+  const Separatrix_energy<PolygonMesh>* energy_;
+  std::vector<Separatrix> separatrices_;
+  std::vector<Id> edge_owner_;  // per halfedge, both of an edge
+  std::vector<Id> port_owner_;  // per halfedge leaving a singular vertex
+  std::vector<Vertex_passages> passages_;
+  std::vector<char> singular_;
+  double total_energy_ = 0;
+  std::size_t alive_ = 0;
+  std::uint64_t hash_ = 0;
+};
+
+} // namespace internal
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif
