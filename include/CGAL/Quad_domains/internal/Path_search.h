@@ -48,8 +48,8 @@ class Path_search
 public:
   typedef Move_candidate<PolygonMesh> Candidate;
 
-  /// `labels_per_state`: how many times a search state may be settled, so that when the best
-  /// path to a target crosses itself badly the next best one is still found (second trap).
+  /// `labels_per_state`: how many times a search state may be settled when the best path to
+  /// some target crosses itself badly, so that the next best one is still found (second trap).
   explicit Path_search(const Layout& layout, unsigned labels_per_state = 3)
     : layout_(&layout), mesh_(&layout.mesh()), labels_per_state_(labels_per_state)
   {}
@@ -61,8 +61,30 @@ public:
   /// far, so a move is valid when the cycle stays strictly below its starting energy.
   void search(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out)
   {
+    // Settling each state once is exact unless a best path was rejected for crossing itself;
+    // that is rare, so only then search again with more labels per state.
+    const std::size_t size = out.size();
+    run(from, other_open, budget, 1, out);
+    if(self_rejections_ > 0) {
+      out.resize(size);
+      run(from, other_open, budget, labels_per_state_, out);
+    }
+  }
+
+  std::size_t repeated_searches() const { return repeated_; }
+
+private:
+  void run(halfedge_descriptor from, halfedge_descriptor other_open, double budget, unsigned labels_per_state,
+           std::vector<Candidate>& out)
+  {
+    current_labels_ = labels_per_state;
+    if(labels_per_state > 1) ++repeated_;
+    self_rejections_ = 0;
     labels_.clear();
-    settled_.clear();
+    settled_tagged_.clear();
+    for(std::size_t i : touched_) settled_untagged_[i] = 0;
+    touched_.clear();
+    settled_untagged_.resize(6 * layout_->indices().halfedge_bound(), 0);
     found_.clear();
     queue_ = Queue();
     double max_tag_energy = 0;
@@ -79,20 +101,19 @@ public:
       const auto top = queue_.top();
       queue_.pop();
       const Label label = labels_[top.second];
-      unsigned char& times = settled_[key(label)];
-      if(times >= labels_per_state_) continue;
-      ++times;
+      unsigned char& times = settled(label);
+      if(times >= current_labels_) continue;
+      if(times++ == 0 && label.tag == none) touched_.push_back(flat_key(label));
       const vertex_descriptor x = target(label.h, *mesh_);
       if(layout_->is_singular(x)) {
         if(label.transverse == 0) accept(top.second, out);
         continue;
       }
-      if(is_border(x, *mesh_)) continue; // boundaries: a later stage
+      if(layout_->is_on_border(x)) continue; // boundaries: a later stage
       expand(top.second);
     }
   }
 
-private:
   struct Label
   {
     double cost;
@@ -105,10 +126,14 @@ private:
   typedef std::pair<double, std::uint32_t> Entry;
   typedef std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Queue;
 
-  std::uint64_t key(const Label& l) const
+  std::size_t flat_key(const Label& l) const { return 6 * layout_->indices()(l.h) + 3 * l.transverse + l.side; }
+
+  // How many times the state of `l` was settled: a flat table for untagged states (most of
+  // them), a hash table for tagged ones.
+  unsigned char& settled(const Label& l)
   {
-    const std::uint64_t h = layout_->indices()(l.h);
-    return ((std::uint64_t(l.tag) + 1) << 34) ^ (h << 3) ^ (std::uint64_t(l.transverse) << 2) ^ l.side;
+    if(l.tag == none) return settled_untagged_[flat_key(l)];
+    return settled_tagged_[(std::uint64_t(l.tag) << 35) ^ flat_key(l)];
   }
 
   double bound(Id tag) const { return tag == none ? untagged_bound_ : layout_->separatrix(tag).energy + budget_; }
@@ -116,6 +141,7 @@ private:
   void push(const Label& l)
   {
     if(!(l.cost < bound(l.tag))) return;
+    if(l.tag == none && settled_untagged_[flat_key(l)] >= current_labels_) return;
     labels_.push_back(l);
     queue_.emplace(l.cost, std::uint32_t(labels_.size() - 1));
   }
@@ -188,7 +214,10 @@ private:
     std::vector<halfedge_descriptor> path;
     for(std::uint32_t i = li; i != std::uint32_t(-1); i = labels_[i].parent) path.push_back(labels_[i].h);
     std::reverse(path.begin(), path.end());
-    if(!consistent_with_itself(path, deleted)) return;
+    if(!consistent_with_itself(path, deleted)) {
+      ++self_rejections_;
+      return;
+    }
     found_.emplace(port, true);
     out.push_back(Candidate{from_, port, deleted, std::move(path), l.cost});
   }
@@ -231,11 +260,14 @@ private:
 
   const Layout* layout_;
   const PolygonMesh* mesh_;
-  unsigned labels_per_state_;
+  unsigned labels_per_state_, current_labels_ = 1;
+  std::size_t self_rejections_ = 0, repeated_ = 0;
   double untagged_bound_ = 0, budget_ = 0;
   halfedge_descriptor from_, other_open_;
   std::vector<Label> labels_;
-  std::unordered_map<std::uint64_t, unsigned char> settled_;
+  std::vector<unsigned char> settled_untagged_;
+  std::vector<std::size_t> touched_;
+  std::unordered_map<std::uint64_t, unsigned char> settled_tagged_;
   std::map<halfedge_descriptor, bool> found_;
   Queue queue_;
   std::vector<std::pair<std::size_t, bool>> visits_;

@@ -58,10 +58,11 @@ public:
                     const Separatrix_energy<PolygonMesh>& energy)
     : mesh_(&mesh), index_(&index), energy_(&energy),
       edge_owner_(index.halfedge_bound(), none), port_owner_(index.halfedge_bound(), none),
-      passages_(index.vertex_bound()), singular_(index.vertex_bound(), 0)
+      passages_(index.vertex_bound()), singular_(index.vertex_bound(), 0), border_(index.vertex_bound(), 0)
   {
     for(vertex_descriptor v : vertices(mesh)) {
       singular_[index(v)] = is_irregular(v, mesh) ? 1 : 0;
+      border_[index(v)] = is_border(v, mesh) ? 1 : 0;
       if(singular_[index(v)])
         for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) hash_ ^= port_hash(h); // all open
     }
@@ -72,6 +73,7 @@ public:
   const Separatrix_energy<PolygonMesh>& energy_model() const { return *energy_; }
 
   bool is_singular(vertex_descriptor v) const { return singular_[(*index_)(v)] != 0; }
+  bool is_on_border(vertex_descriptor v) const { return border_[(*index_)(v)] != 0; }
   Id edge_owner(halfedge_descriptor h) const { return edge_owner_[(*index_)(h)]; }
   /// The separatrix leaving by port `h`, or `none` when the port is open.
   Id port_owner(halfedge_descriptor h) const { return port_owner_[(*index_)(h)]; }
@@ -198,7 +200,7 @@ private:
   std::vector<Id> edge_owner_;  // per halfedge, both of an edge
   std::vector<Id> port_owner_;  // per halfedge leaving a singular vertex
   std::vector<Vertex_passages> passages_;
-  std::vector<char> singular_;
+  std::vector<char> singular_, border_;
   double total_energy_ = 0;
   std::size_t alive_ = 0;
   std::uint64_t hash_ = 0;
