@@ -7,6 +7,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/simplify_quad_domain.h>
+
 #include <CGAL/Quad_domains/extract_separatrix_graph.h>
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/read_quad_mesh.h>
@@ -15,6 +18,8 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +56,8 @@ const char* const main_help =
     "commands:\n"
     "  stats INPUT [--json]          counts of the separatrix graph of a quad mesh\n"
     "  graph INPUT -o FILE.obj       the separatrices as OBJ polylines over the input's vertices\n"
+    "  simplify INPUT -o DIR [...]   simplify the separatrix graph (Sec. 3); writes DIR/summary.json,\n"
+    "                                separatrices_before.obj, separatrices_after.obj, patches.ply\n"
     "  generate KIND [ARGS] -o FILE  write a procedural quad mesh (twisted-cube, helical-torus)\n"
     "  demo [-o DIR]                 run the pipeline on a generated mesh (default DIR: out/demo)\n"
     "\n"
@@ -71,6 +78,23 @@ const std::map<std::string, std::string> command_help = {
      "  Writes the input's vertices as 'v' lines in input order, then one 'l' line per\n"
      "  separatrix with its 1-based vertex indices from one port to the other.\n"
      "  -o FILE.obj   output file (required)\n"},
+    {"simplify",
+     "usage: quad_domains simplify INPUT -o DIR [OPTIONS]\n"
+     "  Extracts the separatrix graph of the quad mesh INPUT and simplifies it by cycles of moves\n"
+     "  (Tarini et al. 2011, Sec. 3). Writes into DIR:\n"
+     "    summary.json              counts, energy and drift before and after, search statistics, seconds\n"
+     "    separatrices_before.obj   the input's vertices, then one 'l' line per separatrix (port to port)\n"
+     "    separatrices_after.obj    the same for the simplified graph\n"
+     "    patches.ply               the input mesh with a per-face patch id and colour\n"
+     "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
+     "  --features MODE       none, freeze (never delete separatrices on creases) or snap (default none)\n"
+     "  --crease-angle DEG    creases are edges with a dihedral angle above DEG (default 30 with\n"
+     "                        --features freeze or snap; creases are not computed otherwise)\n"
+     "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200)\n"
+     "  --max-moves N         budget of moves for the whole run (default: none)\n"
+     "  --time-limit S        budget of seconds for the simplification (default: none)\n"
+     "  --opening-scan MODE   restart (default) or resume: where the next cycle's opening scan starts\n"
+     "  --quiet               no progress on stderr\n"},
     {"generate",
      "usage: quad_domains generate KIND [ARGS] -o FILE\n"
      "  twisted-cube [--size N] [--twist K]\n"
@@ -83,8 +107,8 @@ const std::map<std::string, std::string> command_help = {
      "  -o FILE   output mesh, OFF, OBJ or PLY by extension (required)\n"},
     {"demo",
      "usage: quad_domains demo [-o DIR]\n"
-     "  Generates a twisted cube (N = 8, K = 1), extracts its separatrix graph and writes\n"
-     "  DIR/twisted_cube.off, DIR/separatrices.obj and DIR/stats.json (default DIR: out/demo).\n"},
+     "  Generates a twisted cube (N = 8, K = 1), simplifies its separatrix graph and writes\n"
+     "  DIR/twisted_cube.off and the outputs of 'simplify' into DIR (default DIR: out/demo).\n"},
 };
 
 // Command line: positional arguments, options with a value, and flags.
@@ -376,23 +400,220 @@ int run_generate(const Arguments& args)
   return 0;
 }
 
+double real_option(const Arguments& args, const std::string& name, double fallback)
+{
+  const std::string v = args.value(name);
+  if(v.empty()) return fallback;
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch(const std::exception&) {
+    used = 0;
+  }
+  if(used != v.size() || !std::isfinite(x) || x < 0)
+    throw Bad_usage("option " + name + " needs a non-negative number, not '" + v + "'");
+  return x;
+}
+
+std::string counts_json(const QD::Graph_counts& c)
+{
+  std::ostringstream os;
+  os << std::setprecision(10) << "{\"separatrices\": " << c.separatrices << ", \"crossings\": " << c.crossings
+     << ", \"patches\": " << c.patches << ", \"rectangular_patches\": " << c.rectangular_patches
+     << ", \"energy\": " << c.energy << ", \"drift\": " << c.drift << "}";
+  return os.str();
+}
+
+struct Simplify_options
+{
+  double k = 5;
+  QD::Feature_handling features = QD::Feature_handling::none;
+  double crease_angle = -1; // negative: no crease map
+  std::size_t moves_per_cycle = 200;
+  std::size_t max_moves = std::numeric_limits<std::size_t>::max();
+  double time_limit = std::numeric_limits<double>::infinity();
+  QD::Opening_scan opening_scan = QD::Opening_scan::restart;
+  bool quiet = false;
+};
+
+Simplify_options simplify_options(const Arguments& args)
+{
+  Simplify_options o;
+  o.k = real_option(args, "--k", 5);
+  const std::string f = args.value("--features", "none");
+  if(f == "none") o.features = QD::Feature_handling::none;
+  else if(f == "freeze") o.features = QD::Feature_handling::freeze;
+  else if(f == "snap") o.features = QD::Feature_handling::snap;
+  else throw Bad_usage("--features takes none, freeze or snap, not '" + f + "'");
+  o.crease_angle = real_option(args, "--crease-angle", o.features == QD::Feature_handling::none ? -1 : 30);
+  if(o.crease_angle > 180) throw Bad_usage("--crease-angle must be between 0 and 180 degrees");
+  o.moves_per_cycle = args.count("--moves-per-cycle", o.moves_per_cycle);
+  o.max_moves = args.count("--max-moves", o.max_moves);
+  o.time_limit = real_option(args, "--time-limit", o.time_limit);
+  const std::string scan = args.value("--opening-scan", "restart");
+  if(scan == "restart") o.opening_scan = QD::Opening_scan::restart;
+  else if(scan == "resume") o.opening_scan = QD::Opening_scan::resume;
+  else throw Bad_usage("--opening-scan takes restart or resume, not '" + scan + "'");
+  o.quiet = args.flag("--quiet");
+  return o;
+}
+
+// A colour per patch, spread around the hue circle so that neighbours differ.
+CGAL::IO::Color patch_colour(std::size_t p)
+{
+  const double h = std::fmod(double(p) * 0.618033988749895, 1.0) * 6.0, s = 0.55, v = 0.95;
+  const int i = int(h);
+  const double f = h - i, a = v * (1 - s), b = v * (1 - s * f), c = v * (1 - s * (1 - f));
+  double r = v, g = c, bl = a;
+  switch(i % 6) {
+  case 1: r = b; g = v; bl = a; break;
+  case 2: r = a; g = v; bl = c; break;
+  case 3: r = a; g = b; bl = v; break;
+  case 4: r = c; g = a; bl = v; break;
+  case 5: r = v; g = a; bl = b; break;
+  default: break;
+  }
+  auto u = [](double x) { return static_cast<unsigned char>(std::lround(255 * x)); };
+  return CGAL::IO::Color(u(r), u(g), u(bl));
+}
+
+void write_patches_ply(const fs::path& target, const Mesh& mesh, const Graph& g)
+{
+  Mesh copy = mesh;
+  if(auto c = copy.property_map<Mesh::Edge_index, bool>("e:crease"); c.second) copy.remove_property_map(c.first);
+  auto id = copy.add_property_map<Mesh::Face_index, int>("f:patch", -1).first;
+  auto colour = copy.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+  for(Mesh::Face_index f : copy.faces()) {
+    id[f] = int(g.patch_of_face(f));
+    colour[f] = patch_colour(g.patch_of_face(f));
+  }
+  write_atomically(target, [&](const fs::path& tmp) {
+    std::ofstream os(tmp, std::ios::binary);
+    return CGAL::IO::write_PLY(os, copy, CGAL::parameters::stream_precision(17)) && bool(os.flush());
+  });
+}
+
+// Runs extraction and simplification on `mesh` and writes the outputs of `simplify` into `dir`
+// (only once everything is computed, so a failure leaves nothing half-written).
+// The graphs of the result refer to `mesh`, which gets an "e:crease" property.
+QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_options& o, const fs::path& dir,
+                                               double read_seconds)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  std::size_t crease_edges = 0;
+  if(o.crease_angle >= 0) {
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, o.crease_angle, crease);
+    for(auto e : mesh.edges()) crease_edges += crease[e] ? 1 : 0;
+  }
+  double last_print = 0;
+  const bool quiet = o.quiet;
+  auto progress = [&](const QD::Cycle_report& r) {
+    if(quiet || r.seconds - last_print < 0.5) return;
+    last_print = r.seconds;
+    std::cerr << "simplify: cycle " << r.cycle << ", " << r.crossings << " crossings, energy " << std::fixed
+              << std::setprecision(1) << r.energy << ", " << std::setprecision(1) << r.seconds << " s\n"
+              << std::defaultfloat;
+  };
+  const auto np = QD::parameters::drift_weight(o.k)
+                      .feature_handling(o.features)
+                      .edge_is_constrained_map(crease)
+                      .moves_per_cycle(o.moves_per_cycle)
+                      .max_moves(o.max_moves)
+                      .time_limit(o.time_limit)
+                      .opening_scan(o.opening_scan)
+                      .progress(std::function<void(const QD::Cycle_report&)>(progress));
+  QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
+  const double total = seconds_since(t0) + read_seconds;
+
+  std::size_t frozen = 0;
+  for(const auto& s : r.initial_graph.separatrices()) frozen += s.on_crease ? 1 : 0;
+  const QD::Simplification_statistics& st = r.simplification;
+  std::ostringstream js;
+  js << std::setprecision(10) << "{\n"
+     << "  \"vertices\": " << num_vertices(mesh) << ",\n"
+     << "  \"faces\": " << num_faces(mesh) << ",\n"
+     << "  \"singular_nodes\": " << r.initial_graph.number_of_singular_nodes() << ",\n"
+     << "  \"genus\": " << r.initial_graph.genus() << ",\n"
+     << "  \"components\": " << r.initial_graph.number_of_components() << ",\n"
+     << "  \"floor\": " << r.initial_graph.patch_floor() << ",\n"
+     << "  \"k\": " << o.k << ",\n"
+     << "  \"features\": \"" << (o.features == QD::Feature_handling::none ? "none" : o.features == QD::Feature_handling::freeze ? "freeze" : "snap") << "\",\n"
+     << "  \"crease_edges\": " << crease_edges << ",\n"
+     << "  \"crease_separatrices\": " << frozen << ",\n"
+     << "  \"before\": " << counts_json(r.before) << ",\n"
+     << "  \"after\": " << counts_json(r.after) << ",\n"
+     << "  \"cycles\": " << st.cycles << ",\n"
+     << "  \"moves\": " << st.moves << ",\n"
+     << "  \"rollbacks\": " << st.rollbacks << ",\n"
+     << "  \"failed_openings\": " << st.failed_openings << ",\n"
+     << "  \"path_searches\": " << st.path_searches << ",\n"
+     << "  \"rejected_as_seen\": " << st.rejected_as_seen << ",\n"
+     << "  \"cycle_budget_hits\": " << st.cycle_budget_hits << ",\n"
+     << "  \"budget_exhausted\": " << (st.budget_exhausted ? "true" : "false") << ",\n"
+     << "  \"seconds\": {\"read\": " << read_seconds << ", \"extraction\": " << r.extraction_seconds
+     << ", \"simplification\": " << r.simplification_seconds << ", \"total\": " << total << "}\n"
+     << "}\n";
+  // "seconds" makes runs differ; everything else is byte-identical for the same input.
+  write_graph_obj(dir / "separatrices_before.obj", r.initial_graph);
+  write_graph_obj(dir / "separatrices_after.obj", r.simplified_graph);
+  write_patches_ply(dir / "patches.ply", mesh, r.simplified_graph);
+  write_text(dir / "summary.json", js.str());
+  return r;
+}
+
+std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
+{
+  std::ostringstream os;
+  auto row = [&os](const std::string& name, const std::string& a, const std::string& b) {
+    os << "  " << std::left << std::setw(20) << name << std::right << std::setw(12) << a << std::setw(12) << b << '\n';
+  };
+  auto num = [](double x) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << x;
+    return s.str();
+  };
+  row("", "before", "after");
+  row("separatrices", std::to_string(r.before.separatrices), std::to_string(r.after.separatrices));
+  row("crossings", std::to_string(r.before.crossings), std::to_string(r.after.crossings));
+  row("patches", std::to_string(r.before.patches), std::to_string(r.after.patches));
+  row("rectangular patches", std::to_string(r.before.rectangular_patches), std::to_string(r.after.rectangular_patches));
+  row("energy", num(r.before.energy), num(r.after.energy));
+  row("drift", num(r.before.drift), num(r.after.drift));
+  os << "  floor (S - 2c + 2g): " << r.initial_graph.patch_floor() << ";  cycles " << r.simplification.cycles
+     << ", moves " << r.simplification.moves << ", rollbacks " << r.simplification.rollbacks
+     << (r.simplification.budget_exhausted ? ", stopped by the budget" : "") << ";  " << std::fixed
+     << std::setprecision(2) << r.extraction_seconds + r.simplification_seconds << " s\n";
+  return os.str();
+}
+
+int run_simplify(const Arguments& args)
+{
+  const std::string& input = single_input(args, "simplify");
+  const fs::path dir = required_output(args, "simplify");
+  const Simplify_options o = simplify_options(args);
+  const auto t0 = std::chrono::steady_clock::now();
+  Mesh mesh = read_input(input);
+  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, seconds_since(t0));
+  std::cout << input << ":\n" << before_after_table(r) << "wrote " << dir.string() << "/{summary.json, "
+            << "separatrices_before.obj, separatrices_after.obj, patches.ply}\n";
+  return 0;
+}
+
 int run_demo(const Arguments& args)
 {
   if(!args.positional().empty()) throw Bad_usage("demo takes no positional argument (see quad_domains demo --help)");
   const fs::path dir = args.value("-o", "out/demo");
   Mesh mesh;
   QD::make_twisted_cube(8, 1, mesh);
-  const auto t0 = std::chrono::steady_clock::now();
-  const Graph g = QD::extract_separatrix_graph(mesh);
-  const double seconds = seconds_since(t0);
+  Simplify_options o;
+  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, 0);
   write_mesh(dir / "twisted_cube.off", mesh);
-  write_graph_obj(dir / "separatrices.obj", g);
-  write_text(dir / "stats.json", stats_json(mesh, g, seconds));
-  std::cout << "Twisted cube, N = 8, K = 1 (the upper half turned by one grid step):\n"
-            << stats_table(mesh, g) << "  " << std::left << std::setw(22) << "extraction" << std::fixed
-            << std::setprecision(2) << seconds * 1000 << " ms\n"
-            << "wrote " << (dir / "twisted_cube.off").string() << ", " << (dir / "separatrices.obj").string()
-            << ", " << (dir / "stats.json").string() << '\n';
+  std::cout << "Twisted cube, N = 8, K = 1 (the upper half turned by one grid step, as in the paper's Fig. 4),\n"
+            << "8 singularities of valence 3; its separatrix graph simplified (k = 5):\n"
+            << before_after_table(r) << "wrote " << dir.string()
+            << "/{twisted_cube.off, summary.json, separatrices_before.obj, separatrices_after.obj, patches.ply}\n";
   return 0;
 }
 
@@ -413,6 +634,11 @@ int dispatch(int argc, char** argv)
     }
   if(command == "stats") return run_stats(Arguments(argc, argv, 2, {}, {"--json"}));
   if(command == "graph") return run_graph(Arguments(argc, argv, 2, {"-o"}, {}));
+  if(command == "simplify")
+    return run_simplify(Arguments(argc, argv, 2,
+                                  {"-o", "--k", "--features", "--crease-angle", "--moves-per-cycle", "--max-moves",
+                                   "--time-limit", "--opening-scan"},
+                                  {"--quiet"}));
   if(command == "generate")
     return run_generate(Arguments(argc, argv, 2, {"-o", "--size", "--twist", "--u", "--v", "--shift", "--collapse"}, {}));
   return run_demo(Arguments(argc, argv, 2, {"-o"}, {}));

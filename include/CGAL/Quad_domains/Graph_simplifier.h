@@ -40,6 +40,8 @@ struct Cycle_report
   std::size_t cycle;
   double energy;
   std::size_t separatrices;
+  std::size_t crossings;
+  double seconds; ///< since the simplification started
 };
 
 namespace internal {
@@ -97,7 +99,8 @@ public:
       }
       if(!success || stats_.budget_exhausted) break;
       ++stats_.cycles;
-      const Cycle_report report{stats_.cycles, layout_.total_energy(), layout_.alive_count()};
+      const Cycle_report report{stats_.cycles, layout_.total_energy(), layout_.alive_count(), layout_.crossing_count(),
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
       if(settings_.progress) settings_.progress(report);
       if(settings_.cycle_visitor) settings_.cycle_visitor(alive_chains(), report);
       if(settings_.memory == Configuration_memory::per_cycle) {

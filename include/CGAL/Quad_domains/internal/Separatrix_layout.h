@@ -95,6 +95,8 @@ public:
     return m;
   }
   std::size_t alive_count() const { return alive_; }
+  /// Vertices with two passages.
+  std::size_t crossing_count() const { return crossings_; }
   /// XOR of a hash per pair of connected ports and per open port (Sec. 3.6).
   std::uint64_t configuration_hash() const { return hash_; }
 
@@ -124,7 +126,7 @@ public:
       Vertex_passages& vp = passages_[(*index_)(v)];
       CGAL_assertion(vp.n > 0 && (vp.p[0].separatrix == s || vp.p[vp.n - 1].separatrix == s));
       if(vp.n == 2 && vp.p[0].separatrix == s) vp.p[0] = vp.p[1];
-      --vp.n;
+      if(vp.n-- == 2) --crossings_;
     });
     set_port(first_port(s), none);
     set_port(last_port(s), none);
@@ -146,6 +148,7 @@ public:
       Vertex_passages& vp = passages_[(*index_)(v)];
       CGAL_assertion(vp.n < 2);
       vp.p[vp.n++] = Passage{s, straight};
+      if(vp.n == 2) ++crossings_;
     });
     set_port(first_port(s), s);
     set_port(last_port(s), s);
@@ -202,7 +205,7 @@ private:
   std::vector<Vertex_passages> passages_;
   std::vector<char> singular_, border_;
   double total_energy_ = 0;
-  std::size_t alive_ = 0;
+  std::size_t alive_ = 0, crossings_ = 0;
   std::uint64_t hash_ = 0;
 };
 
