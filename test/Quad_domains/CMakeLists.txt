@@ -14,3 +14,7 @@ endfunction()
 
 quad_domains_test(test_input test_input.cpp)
 quad_domains_test(test_separatrix_graph test_separatrix_graph.cpp)
+quad_domains_test(test_simplify test_simplify.cpp)
+# The simplification runs on every shared mesh: keep CGAL's assertions (no NDEBUG) but optimise,
+# or the Debug run takes many minutes.
+target_compile_options(test_simplify PRIVATE $<$<CONFIG:Debug>:-O2>)

@@ -1,6 +1,7 @@
 // The separatrix graph: counts derived by hand on generated meshes, the shared meshes' table,
 // the rotation system, the faces of the graph against the patches labelled on the mesh, and
 // the tool's stats and graph commands.
+#include "graph_checks.h"
 #include "test_support.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -26,221 +27,9 @@
 
 namespace {
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef Mesh::Halfedge_index halfedge_descriptor;
-typedef Mesh::Vertex_index vertex_descriptor;
-typedef CGAL::Quad_domains::Separatrix_graph<Mesh> Graph;
+using namespace quad_domains_test;
 namespace QD = CGAL::Quad_domains;
 using QD::Node_kind;
-
-// ---------------------------------------------------------------------------------------------
-// Independent re-derivations from the separatrix chains alone.
-
-// Faces grouped across edges that no separatrix uses.
-std::vector<std::size_t> patches_from_chains(const Mesh& mesh, const Graph& g, std::size_t& count)
-{
-  std::vector<char> on_sep(mesh.number_of_edges(), 0);
-  for(const auto& s : g.separatrices())
-    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
-  std::vector<std::size_t> label(mesh.number_of_faces(), std::size_t(-1));
-  count = 0;
-  for(auto f : mesh.faces()) {
-    if(label[f] != std::size_t(-1)) continue;
-    std::vector<Mesh::Face_index> stack{f};
-    label[f] = count;
-    while(!stack.empty()) {
-      auto x = stack.back();
-      stack.pop_back();
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(x), mesh)) {
-        auto o = mesh.opposite(h);
-        if(on_sep[mesh.edge(h)] || mesh.is_border(o)) continue;
-        if(label[mesh.face(o)] == std::size_t(-1)) {
-          label[mesh.face(o)] = count;
-          stack.push_back(mesh.face(o));
-        }
-      }
-    }
-    ++count;
-  }
-  return label;
-}
-
-struct Patch_shape
-{
-  std::size_t corners = 0;   // boundary wedges of one face (a quarter turn)
-  std::size_t flat = 0;      // boundary wedges of two faces
-  std::size_t other = 0;     // boundary wedges of three or more faces
-  std::size_t irregular_inside = 0;
-  long chi = 0;              // V - E + F of the patch cut open along separatrices
-};
-
-// Shape of every patch from the mesh: wedges around each vertex between separatrix edges.
-std::vector<Patch_shape> shapes_from_chains(const Mesh& mesh, const Graph& g, const std::vector<std::size_t>& label,
-                                            std::size_t count)
-{
-  std::vector<char> on_sep(mesh.number_of_edges(), 0);
-  for(const auto& s : g.separatrices())
-    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
-  auto cut = [&](halfedge_descriptor h) { return on_sep[mesh.edge(h)] || mesh.is_border(mesh.edge(h)); };
-  std::vector<Patch_shape> shape(count);
-  std::vector<long> faces(count, 0), twice_edges(count, 0);
-  for(auto f : mesh.faces()) ++faces[label[f]];
-  for(auto h : mesh.halfedges())
-    if(!mesh.is_border(h)) twice_edges[label[mesh.face(h)]] += cut(h) ? 2 : 1;
-  for(auto v : mesh.vertices()) {
-    std::size_t valence = 0, cuts = 0;
-    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
-      ++valence;
-      cuts += cut(h) ? 1 : 0;
-    }
-    const bool irregular = mesh.is_border(v) ? valence != 3 : valence != 4;
-    if(cuts == 0) {
-      auto& s = shape[label[mesh.face(mesh.halfedge(v))]];
-      ++s.chi;
-      s.irregular_inside += irregular ? 1 : 0;
-      continue;
-    }
-    // Each wedge starts at a face corner whose incoming halfedge runs along a cut edge; walk
-    // counter-clockwise (to the next face around v) until the next cut.
-    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
-      if(mesh.is_border(h) || !cut(h)) continue;
-      std::size_t n = 0;
-      halfedge_descriptor c = h;
-      do {
-        ++n;
-        c = mesh.opposite(mesh.next(c));
-      } while(!mesh.is_border(c) && !cut(c));
-      auto& s = shape[label[mesh.face(h)]];
-      ++s.chi;
-      (n == 1 ? s.corners : n == 2 ? s.flat : s.other) += 1;
-    }
-  }
-  for(std::size_t p = 0; p < count; ++p) shape[p].chi += faces[p] - twice_edges[p] / 2;
-  return shape;
-}
-
-// Checks everything that must hold for any extracted graph; returns the number of rectangles
-// re-derived from the mesh.
-std::size_t check_graph(const Mesh& mesh, const Graph& g)
-{
-  // Ports: every outgoing halfedge of every singular vertex starts or ends exactly one separatrix.
-  std::map<halfedge_descriptor, int> port_use;
-  for(const auto& s : g.separatrices()) {
-    ++port_use[s.halfedges.front()];
-    ++port_use[mesh.opposite(s.halfedges.back())];
-  }
-  for(auto v : mesh.vertices()) {
-    if(!g.is_singular(v)) continue;
-    EXPECT_NE(g.node_of_vertex(v), Graph::none);
-    for(auto h : CGAL::halfedges_around_source(v, mesh)) EXPECT_EQ(port_use[h], 1) << "port of vertex " << v;
-  }
-
-  // Separatrices walk straight (opposite halfedges) through regular interior vertices.
-  for(const auto& s : g.separatrices())
-    for(std::size_t i = 0; i + 1 < s.halfedges.size(); ++i) {
-      const auto w = mesh.target(s.halfedges[i]);
-      EXPECT_FALSE(g.is_singular(w));
-      if(!mesh.is_border(w)) {
-        EXPECT_EQ(s.halfedges[i + 1], mesh.next(mesh.opposite(mesh.next(s.halfedges[i]))));
-      }
-    }
-
-  // Rotation system: consecutive darts around a node are met in this order when turning
-  // counter-clockwise, and no other port of the node lies between them; checked by turning
-  // clockwise (next(opposite(h))) from each dart back to its predecessor.
-  for(std::size_t n = 0; n < g.number_of_nodes(); ++n) {
-    const auto& rot = g.rotation(n);
-    EXPECT_EQ(rot.size(), degree(Graph::node_descriptor(n), g.graph()));
-    for(std::size_t i = 0; i < rot.size(); ++i) {
-      EXPECT_EQ(g.dart_origin(rot[i]), n);
-      const auto prev = g.dart_halfedge(rot[(i + rot.size() - 1) % rot.size()]);
-      auto h = g.dart_halfedge(rot[i]);
-      do {
-        h = mesh.next(mesh.opposite(h));
-      } while(g.dart_of_halfedge(h) == Graph::none);
-      EXPECT_EQ(h, prev) << "node " << n;
-    }
-  }
-
-  // Patches: the graph's labels are a relabelling of the ones re-derived here.
-  std::size_t count = 0;
-  const std::vector<std::size_t> label = patches_from_chains(mesh, g, count);
-  EXPECT_EQ(count, g.number_of_patches());
-  std::map<std::size_t, std::size_t> relabel;
-  for(auto f : mesh.faces()) {
-    auto it = relabel.emplace(label[f], g.patch_of_face(f)).first;
-    EXPECT_EQ(it->second, g.patch_of_face(f));
-  }
-  EXPECT_EQ(relabel.size(), count);
-
-  // Rectangles re-derived: a disk, four quarter-turn corners, no other turn, regular inside.
-  std::size_t rectangles = 0;
-  const std::vector<Patch_shape> shape = shapes_from_chains(mesh, g, label, count);
-  for(std::size_t p = 0; p < count; ++p) {
-    const Patch_shape& s = shape[p];
-    const bool rectangle = s.chi == 1 && s.corners == 4 && s.other == 0 && s.irregular_inside == 0;
-    rectangles += rectangle ? 1 : 0;
-    EXPECT_EQ(rectangle, g.patch(relabel[p]).is_rectangle()) << "patch " << p;
-  }
-  EXPECT_EQ(rectangles, g.number_of_rectangular_patches());
-
-  // Faces of the graph (our dart traversal) against the patches on the mesh: each dart loop
-  // runs along arcs whose left side lies in the patch of that loop.
-  for(std::size_t p = 0; p < g.number_of_patches(); ++p)
-    for(const auto& loop : g.patch(p).boundary)
-      for(std::size_t d : loop) EXPECT_EQ(g.patch_of_face(mesh.face(g.dart_halfedge(d))), p);
-  return rectangles;
-}
-
-// Boost's face traversal over the rotation system: every face found is the boundary of one
-// patch, with the same arcs (an arc with the patch on both sides counted twice).
-struct Collect_faces : boost::planar_face_traversal_visitor
-{
-  std::vector<std::vector<std::size_t>> faces;
-  const Graph* g = nullptr;
-  void begin_face() { faces.emplace_back(); }
-  template <class Edge>
-  void next_edge(Edge e) { faces.back().push_back(g->graph()[e].index); }
-};
-
-void check_face_traversal(const Mesh& mesh, const Graph& g)
-{
-  for(std::size_t a = 0; a < g.number_of_arcs(); ++a)
-    ASSERT_NE(g.arc(a).source_node, g.arc(a).target_node) << "boost's traversal needs a graph without self-loops";
-  Collect_faces visitor;
-  visitor.g = &g;
-  boost::planar_face_traversal(g.graph(), g.planar_embedding(), visitor, g.arc_index_map());
-
-  // Patch -> sorted arcs around it, from the mesh: each arc's halfedge side faces. The outside
-  // of each boundary loop is a face of the graph too (keyed after the patches).
-  std::map<halfedge_descriptor, std::size_t> border_loop;
-  std::size_t loops = 0;
-  for(auto h : mesh.halfedges()) {
-    if(!mesh.is_border(h) || border_loop.count(h)) continue;
-    const std::size_t id = g.number_of_patches() + loops++;
-    for(auto c : CGAL::halfedges_around_face(h, mesh)) border_loop[c] = id;
-  }
-  std::map<std::size_t, std::vector<std::size_t>> patch_arcs;
-  for(std::size_t a = 0; a < g.number_of_arcs(); ++a) {
-    const auto h = g.arc(a).halfedges.front();
-    for(auto side : {h, mesh.opposite(h)})
-      patch_arcs[mesh.is_border(side) ? border_loop[side] : g.patch_of_face(mesh.face(side))].push_back(a);
-  }
-
-  std::multiset<std::vector<std::size_t>> from_mesh, from_boost;
-  for(auto& kv : patch_arcs) {
-    std::sort(kv.second.begin(), kv.second.end());
-    from_mesh.insert(kv.second);
-  }
-  for(auto& f : visitor.faces) {
-    std::sort(f.begin(), f.end());
-    from_boost.insert(f);
-  }
-  EXPECT_EQ(visitor.faces.size(), g.number_of_patches() + loops);
-  EXPECT_EQ(loops, g.number_of_boundary_loops());
-  EXPECT_TRUE(from_mesh == from_boost);
-}
 
 // ---------------------------------------------------------------------------------------------
 // Twisted cube, by hand. Belt positions t in [0, 4N) run counter-clockwise (seen from above)
@@ -624,9 +413,12 @@ TEST(Tool, DemoWritesItsOutputs)
   const auto dir = quad_domains_test::fresh_dir("demo");
   const auto r = quad_domains_test::run_tool("demo -o '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for(const char* f : {"twisted_cube.off", "separatrices.obj", "stats.json"})
+  for(const char* f : {"twisted_cube.off", "summary.json", "separatrices_before.obj", "separatrices_after.obj", "patches.ply"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   EXPECT_NE(r.out.find("crossings"), std::string::npos);
+  // The demo's twisted cube reaches the floor of 6 patches (the paper's Fig. 4).
+  EXPECT_NE(quad_domains_test::slurp(dir / "summary.json").find("\"after\": {\"separatrices\": 12, \"crossings\": 0, \"patches\": 6,"),
+            std::string::npos);
   // Nothing temporary is left behind.
   for(const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_NE(e.path().filename().string()[0], '.');
 }

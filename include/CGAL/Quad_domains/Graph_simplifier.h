@@ -79,7 +79,7 @@ public:
     const auto start = std::chrono::steady_clock::now();
     start_ = start;
     stats_ = Simplification_statistics();
-    stats_.energy_before = layout_.total_energy();
+    stats_.energy_before = layout_.total_measure().energy(layout_.energy_model().k());
     stats_.drift_before = layout_.total_measure().drift;
     remember();
 
@@ -108,7 +108,8 @@ public:
         remember();
       }
     }
-    stats_.energy_after = layout_.total_energy();
+    // Summed afresh: the running total has seen many additions and subtractions.
+    stats_.energy_after = layout_.total_measure().energy(layout_.energy_model().k());
     stats_.drift_after = layout_.total_measure().drift;
     stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return stats_;

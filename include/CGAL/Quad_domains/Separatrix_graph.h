@@ -11,6 +11,7 @@
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Iterator_range.h>
 #include <CGAL/property_map.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -113,11 +114,34 @@ public:
     : Separatrix_graph(mesh, std::move(separatrices), CGAL::Static_boolean_property_map<edge_descriptor, false>())
   {}
 
-  // Graphs are large: move them, never copy by accident.
+  // Graphs are large: move them, never copy by accident. Boost's adjacency_list has no move
+  // operations (it copies), so edge descriptors are bound again to the new graph's edges.
   Separatrix_graph(const Separatrix_graph&) = delete;
   Separatrix_graph& operator=(const Separatrix_graph&) = delete;
-  Separatrix_graph(Separatrix_graph&&) = default;
-  Separatrix_graph& operator=(Separatrix_graph&&) = default;
+  Separatrix_graph(Separatrix_graph&& other) noexcept(false) { *this = std::move(other); }
+  Separatrix_graph& operator=(Separatrix_graph&& other)
+  {
+    mesh_ = other.mesh_;
+    index_ = std::move(other.index_);
+    topology_ = other.topology_;
+    graph_ = std::move(other.graph_);
+    separatrices_ = std::move(other.separatrices_);
+    patches_ = std::move(other.patches_);
+    irregular_ = std::move(other.irregular_);
+    node_of_vertex_ = std::move(other.node_of_vertex_);
+    halfedge_separatrix_ = std::move(other.halfedge_separatrix_);
+    halfedge_arc_ = std::move(other.halfedge_arc_);
+    halfedge_dart_ = std::move(other.halfedge_dart_);
+    face_patch_ = std::move(other.face_patch_);
+    rotation_ = std::move(other.rotation_);
+    rotation_position_ = std::move(other.rotation_position_);
+    arcs_.assign(num_edges(graph_), arc_descriptor());
+    for(arc_descriptor e : CGAL::make_range(edges(graph_))) arcs_[graph_[e].index] = e;
+    embedding_.assign(rotation_.size(), {});
+    for(std::size_t n = 0; n < rotation_.size(); ++n)
+      for(std::size_t d : rotation_[n]) embedding_[n].push_back(arcs_[arc_of_dart(d)]);
+    return *this;
+  }
 
   /// The separatrices as halfedge chains, as the constructor takes them.
   std::vector<Halfedge_chain> halfedge_chains() const
@@ -254,7 +278,7 @@ private:
   void build_rotation();
   void build_patches();
 
-  const PolygonMesh* mesh_;
+  const PolygonMesh* mesh_ = nullptr;
   internal::Mesh_indices<PolygonMesh> index_;
   internal::Mesh_topology topology_;
   Graph graph_;

@@ -27,6 +27,7 @@ public:
   typedef typename CGAL::GetInitializedHalfedgeIndexMap<PolygonMesh>::const_type Halfedge_index_map;
   typedef typename CGAL::GetInitializedFaceIndexMap<PolygonMesh>::const_type Face_index_map;
 
+  Mesh_indices() = default;
   explicit Mesh_indices(const PolygonMesh& mesh)
     : vim_(CGAL::get_initialized_vertex_index_map(mesh)),
       him_(CGAL::get_initialized_halfedge_index_map(mesh)),

@@ -1,0 +1,327 @@
+// Independent re-derivations of what a separatrix graph must satisfy, from the mesh and the
+// separatrix chains alone: ports, R1-R4, patches, rectangles, the rotation system and the
+// faces of the graph. Shared by the test suites.
+#ifndef QUAD_DOMAINS_GRAPH_CHECKS_H
+#define QUAD_DOMAINS_GRAPH_CHECKS_H
+
+#include <gtest/gtest.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Quad_domains/Separatrix_graph.h>
+
+#include <boost/graph/planar_face_traversal.hpp>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace quad_domains_test {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Mesh::Halfedge_index halfedge_descriptor;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef CGAL::Quad_domains::Separatrix_graph<Mesh> Graph;
+
+// ---------------------------------------------------------------------------------------------
+// Independent re-derivations from the separatrix chains alone.
+
+// Faces grouped across edges that no separatrix uses.
+std::vector<std::size_t> patches_from_chains(const Mesh& mesh, const Graph& g, std::size_t& count)
+{
+  std::vector<char> on_sep(mesh.number_of_edges(), 0);
+  for(const auto& s : g.separatrices())
+    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
+  std::vector<std::size_t> label(mesh.number_of_faces(), std::size_t(-1));
+  count = 0;
+  for(auto f : mesh.faces()) {
+    if(label[f] != std::size_t(-1)) continue;
+    std::vector<Mesh::Face_index> stack{f};
+    label[f] = count;
+    while(!stack.empty()) {
+      auto x = stack.back();
+      stack.pop_back();
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(x), mesh)) {
+        auto o = mesh.opposite(h);
+        if(on_sep[mesh.edge(h)] || mesh.is_border(o)) continue;
+        if(label[mesh.face(o)] == std::size_t(-1)) {
+          label[mesh.face(o)] = count;
+          stack.push_back(mesh.face(o));
+        }
+      }
+    }
+    ++count;
+  }
+  return label;
+}
+
+struct Patch_shape
+{
+  std::size_t node_corners = 0; // wedges of one face at nodes: the patch's corners
+  std::size_t node_other = 0;   // wedges of more faces at nodes (never in a valid layout)
+  std::size_t convex = 0;       // one-face wedges elsewhere: the turns of staircases...
+  std::size_t concave = 0;      // ...and their three-face partners, which cancel them
+  std::size_t other = 0;        // wedges of four or more faces away from nodes
+  std::size_t irregular_inside = 0;
+  long chi = 0;                 // V - E + F of the patch cut open along separatrices
+  bool is_rectangle() const
+  {
+    return chi == 1 && node_corners == 4 && node_other == 0 && convex == concave && other == 0 && irregular_inside == 0;
+  }
+};
+
+// Nodes from the chains alone: singular vertices, vertices passed twice, chain ends.
+std::vector<char> nodes_from_chains(const Mesh& mesh, const std::vector<std::vector<halfedge_descriptor>>& chains)
+{
+  std::vector<int> passes(mesh.number_of_vertices(), 0);
+  std::vector<char> node(mesh.number_of_vertices(), 0);
+  for(const auto& c : chains) {
+    node[mesh.source(c.front())] = node[mesh.target(c.back())] = 1;
+    for(std::size_t i = 0; i + 1 < c.size(); ++i) ++passes[mesh.target(c[i])];
+  }
+  for(auto v : mesh.vertices()) {
+    std::size_t valence = 0;
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) { (void)h; ++valence; }
+    if(passes[v] >= 2 || (mesh.is_border(v) ? valence != 3 : valence != 4)) node[v] = 1;
+  }
+  return node;
+}
+
+// Shape of every patch from the mesh: wedges around each vertex between separatrix edges.
+std::vector<Patch_shape> shapes_from_chains(const Mesh& mesh, const Graph& g, const std::vector<std::size_t>& label,
+                                            std::size_t count)
+{
+  std::vector<char> on_sep(mesh.number_of_edges(), 0);
+  for(const auto& s : g.separatrices())
+    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
+  const std::vector<char> node = nodes_from_chains(mesh, g.halfedge_chains());
+  auto cut = [&](halfedge_descriptor h) { return on_sep[mesh.edge(h)] || mesh.is_border(mesh.edge(h)); };
+  std::vector<Patch_shape> shape(count);
+  std::vector<long> faces(count, 0), twice_edges(count, 0);
+  for(auto f : mesh.faces()) ++faces[label[f]];
+  for(auto h : mesh.halfedges())
+    if(!mesh.is_border(h)) twice_edges[label[mesh.face(h)]] += cut(h) ? 2 : 1;
+  for(auto v : mesh.vertices()) {
+    std::size_t valence = 0, cuts = 0;
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
+      ++valence;
+      cuts += cut(h) ? 1 : 0;
+    }
+    const bool irregular = mesh.is_border(v) ? valence != 3 : valence != 4;
+    if(cuts == 0) {
+      auto& s = shape[label[mesh.face(mesh.halfedge(v))]];
+      ++s.chi;
+      s.irregular_inside += irregular ? 1 : 0;
+      continue;
+    }
+    // Each wedge starts at a face corner whose incoming halfedge runs along a cut edge; walk
+    // counter-clockwise (to the next face around v) until the next cut.
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
+      if(mesh.is_border(h) || !cut(h)) continue;
+      std::size_t n = 0;
+      halfedge_descriptor c = h;
+      do {
+        ++n;
+        c = mesh.opposite(mesh.next(c));
+      } while(!mesh.is_border(c) && !cut(c));
+      auto& s = shape[label[mesh.face(h)]];
+      ++s.chi;
+      if(node[v]) (n == 1 ? s.node_corners : s.node_other) += 1;
+      else if(n == 1) ++s.convex;
+      else if(n == 3) ++s.concave;
+      else if(n > 3) ++s.other;
+    }
+  }
+  for(std::size_t p = 0; p < count; ++p) shape[p].chi += faces[p] - twice_edges[p] / 2;
+  return shape;
+}
+
+// R1-R4 of DESIGN.md section 2 on the chains alone; returns the number of violations found
+// (each also reported as a test failure).
+std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge_descriptor>>& chains)
+{
+  std::size_t bad = 0;
+  auto fail = [&bad](const std::string& what) {
+    ADD_FAILURE() << what;
+    ++bad;
+  };
+  auto irregular = [&mesh](vertex_descriptor v) {
+    std::size_t valence = 0;
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) { (void)h; ++valence; }
+    return mesh.is_border(v) ? valence != 3 : valence != 4;
+  };
+  auto straight = [&mesh](halfedge_descriptor h) { return mesh.next(mesh.opposite(mesh.next(h))); };
+  auto left = [&mesh](halfedge_descriptor h) { return mesh.next(h); };
+  auto right = [&mesh](halfedge_descriptor h) { return mesh.opposite(mesh.prev(mesh.opposite(h))); };
+  std::vector<int> edge_use(mesh.number_of_edges(), 0);
+  std::vector<std::vector<std::pair<std::size_t, bool>>> passages(mesh.number_of_vertices());
+  for(std::size_t s = 0; s < chains.size(); ++s) {
+    const auto& c = chains[s];
+    const std::string name = "separatrix " + std::to_string(s);
+    for(auto h : c) ++edge_use[mesh.edge(h)];
+    auto end_ok = [&](vertex_descriptor v) { return irregular(v) || mesh.is_border(v); };
+    if(!end_ok(mesh.source(c.front())) || !end_ok(mesh.target(c.back())))
+      fail(name + " does not run from port to port (or to the boundary)");
+    bool transverse = false;
+    int side = 0; // +1 left, -1 right
+    for(std::size_t i = 1; i < c.size(); ++i) {
+      const auto w = mesh.target(c[i - 1]);
+      if(irregular(w)) fail(name + " passes through a singular vertex (R2)");
+      const bool go_straight = c[i] == straight(c[i - 1]);
+      passages[w].emplace_back(s, go_straight);
+      if(go_straight) {
+        if(transverse) fail(name + ": two transverse steps in a row (R4)");
+        continue;
+      }
+      const int turn = c[i] == left(c[i - 1]) ? 1 : c[i] == right(c[i - 1]) ? -1 : 0;
+      if(turn == 0) fail(name + " turns back on itself");
+      if(!transverse) {
+        if(side != 0 && turn != side) fail(name + ": drift changes side (R4)");
+        side = turn;
+      } else if(turn != -side) {
+        fail(name + ": the step after a transverse one does not turn back (R4)");
+      }
+      transverse = !transverse;
+    }
+    if(transverse) fail(name + " ends with a transverse step (R4)");
+  }
+  for(auto e : mesh.edges())
+    if(edge_use[e] > 1) fail("edge " + std::to_string(std::size_t(e)) + " is used twice (R1)");
+  for(auto v : mesh.vertices()) {
+    const auto& p = passages[v];
+    if(p.size() > 2) fail("vertex " + std::to_string(std::size_t(v)) + " has more than two passages (R3)");
+    if(p.size() == 2 && (!p[0].second || !p[1].second))
+      fail("vertex " + std::to_string(std::size_t(v)) + " is shared by a turning passage (R3)");
+  }
+  return bad;
+}
+
+// Checks everything that must hold for any graph; returns the number of rectangles re-derived
+// from the mesh. `traced` graphs (fresh from extraction) also go straight everywhere.
+std::size_t check_graph(const Mesh& mesh, const Graph& g, bool traced = true)
+{
+  EXPECT_EQ(check_rules(mesh, g.halfedge_chains()), 0u);
+  // Ports: every outgoing halfedge of every singular vertex starts or ends exactly one separatrix.
+  std::map<halfedge_descriptor, int> port_use;
+  for(const auto& s : g.separatrices()) {
+    ++port_use[s.halfedges.front()];
+    ++port_use[mesh.opposite(s.halfedges.back())];
+  }
+  for(auto v : mesh.vertices()) {
+    if(!g.is_singular(v)) continue;
+    EXPECT_NE(g.node_of_vertex(v), Graph::none);
+    for(auto h : CGAL::halfedges_around_source(v, mesh)) EXPECT_EQ(port_use[h], 1) << "port of vertex " << v;
+  }
+
+  // Separatrices walk straight (opposite halfedges) through regular interior vertices.
+  for(const auto& s : g.separatrices())
+    for(std::size_t i = 0; i + 1 < s.halfedges.size(); ++i) {
+      const auto w = mesh.target(s.halfedges[i]);
+      EXPECT_FALSE(g.is_singular(w));
+      if(traced && !mesh.is_border(w)) {
+        EXPECT_EQ(s.halfedges[i + 1], mesh.next(mesh.opposite(mesh.next(s.halfedges[i]))));
+      }
+    }
+
+  // Rotation system: consecutive darts around a node are met in this order when turning
+  // counter-clockwise, and no other port of the node lies between them; checked by turning
+  // clockwise (next(opposite(h))) from each dart back to its predecessor.
+  for(std::size_t n = 0; n < g.number_of_nodes(); ++n) {
+    const auto& rot = g.rotation(n);
+    EXPECT_EQ(rot.size(), degree(Graph::node_descriptor(n), g.graph()));
+    for(std::size_t i = 0; i < rot.size(); ++i) {
+      EXPECT_EQ(g.dart_origin(rot[i]), n);
+      const auto prev = g.dart_halfedge(rot[(i + rot.size() - 1) % rot.size()]);
+      auto h = g.dart_halfedge(rot[i]);
+      do {
+        h = mesh.next(mesh.opposite(h));
+      } while(g.dart_of_halfedge(h) == Graph::none);
+      EXPECT_EQ(h, prev) << "node " << n;
+    }
+  }
+
+  // Patches: the graph's labels are a relabelling of the ones re-derived here.
+  std::size_t count = 0;
+  const std::vector<std::size_t> label = patches_from_chains(mesh, g, count);
+  EXPECT_EQ(count, g.number_of_patches());
+  std::map<std::size_t, std::size_t> relabel;
+  for(auto f : mesh.faces()) {
+    auto it = relabel.emplace(label[f], g.patch_of_face(f)).first;
+    EXPECT_EQ(it->second, g.patch_of_face(f));
+  }
+  EXPECT_EQ(relabel.size(), count);
+
+  // Rectangles re-derived: a disk, four quarter-turn corners, no other turn, regular inside.
+  std::size_t rectangles = 0;
+  const std::vector<Patch_shape> shape = shapes_from_chains(mesh, g, label, count);
+  for(std::size_t p = 0; p < count; ++p) {
+    const bool rectangle = shape[p].is_rectangle();
+    rectangles += rectangle ? 1 : 0;
+    EXPECT_EQ(rectangle, g.patch(relabel[p]).is_rectangle()) << "patch " << p;
+  }
+  EXPECT_EQ(rectangles, g.number_of_rectangular_patches());
+
+  // Faces of the graph (our dart traversal) against the patches on the mesh: each dart loop
+  // runs along arcs whose left side lies in the patch of that loop.
+  for(std::size_t p = 0; p < g.number_of_patches(); ++p)
+    for(const auto& loop : g.patch(p).boundary)
+      for(std::size_t d : loop) EXPECT_EQ(g.patch_of_face(mesh.face(g.dart_halfedge(d))), p);
+  return rectangles;
+}
+
+// Boost's face traversal over the rotation system: every face found is the boundary of one
+// patch, with the same arcs (an arc with the patch on both sides counted twice).
+struct Collect_faces : boost::planar_face_traversal_visitor
+{
+  std::vector<std::vector<std::size_t>> faces;
+  const Graph* g = nullptr;
+  void begin_face() { faces.emplace_back(); }
+  template <class Edge>
+  void next_edge(Edge e) { faces.back().push_back(g->graph()[e].index); }
+};
+
+void check_face_traversal(const Mesh& mesh, const Graph& g)
+{
+  for(std::size_t a = 0; a < g.number_of_arcs(); ++a)
+    ASSERT_NE(g.arc(a).source_node, g.arc(a).target_node) << "boost's traversal needs a graph without self-loops";
+  Collect_faces visitor;
+  visitor.g = &g;
+  boost::planar_face_traversal(g.graph(), g.planar_embedding(), visitor, g.arc_index_map());
+
+  // Patch -> sorted arcs around it, from the mesh: each arc's halfedge side faces. The outside
+  // of each boundary loop is a face of the graph too (keyed after the patches).
+  std::map<halfedge_descriptor, std::size_t> border_loop;
+  std::size_t loops = 0;
+  for(auto h : mesh.halfedges()) {
+    if(!mesh.is_border(h) || border_loop.count(h)) continue;
+    const std::size_t id = g.number_of_patches() + loops++;
+    for(auto c : CGAL::halfedges_around_face(h, mesh)) border_loop[c] = id;
+  }
+  std::map<std::size_t, std::vector<std::size_t>> patch_arcs;
+  for(std::size_t a = 0; a < g.number_of_arcs(); ++a) {
+    const auto h = g.arc(a).halfedges.front();
+    for(auto side : {h, mesh.opposite(h)})
+      patch_arcs[mesh.is_border(side) ? border_loop[side] : g.patch_of_face(mesh.face(side))].push_back(a);
+  }
+
+  std::multiset<std::vector<std::size_t>> from_mesh, from_boost;
+  for(auto& kv : patch_arcs) {
+    std::sort(kv.second.begin(), kv.second.end());
+    from_mesh.insert(kv.second);
+  }
+  for(auto& f : visitor.faces) {
+    std::sort(f.begin(), f.end());
+    from_boost.insert(f);
+  }
+  EXPECT_EQ(visitor.faces.size(), g.number_of_patches() + loops);
+  EXPECT_EQ(loops, g.number_of_boundary_loops());
+  EXPECT_TRUE(from_mesh == from_boost);
+}
+
+} // namespace quad_domains_test
+
+#endif

@@ -1,0 +1,255 @@
+// Graph simplification (Sec. 3.2-3.7): invariants after every cycle, recomputed from scratch;
+// the paper's results on its own meshes; creases; budgets; determinism; the tool.
+#include "graph_checks.h"
+#include "test_support.h"
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/simplify_quad_domain.h>
+
+#include <CGAL/Quad_domains/extract_separatrix_graph.h>
+#include <CGAL/Quad_domains/generate_quad_meshes.h>
+#include <CGAL/Quad_domains/read_quad_mesh.h>
+#include <CGAL/Quad_domains/simplify_separatrix_graph.h>
+
+#include <iostream>
+#include <set>
+
+namespace {
+
+using namespace quad_domains_test;
+namespace QD = CGAL::Quad_domains;
+typedef std::vector<halfedge_descriptor> Chain;
+
+// Everything that must hold after a cycle: R1-R4, the same singular nodes with every port
+// used exactly once, all patches rectangles, P = X + S - 2c + 2g, and a lower energy.
+struct Cycle_checker
+{
+  const Mesh* mesh;
+  std::multiset<halfedge_descriptor> ports; // of the input
+  std::set<vertex_descriptor> singular;
+  double last_energy;
+  std::size_t cycles = 0;
+
+  Cycle_checker(const Mesh& m, const Graph& g, double energy) : mesh(&m), last_energy(energy)
+  {
+    for(const auto& s : g.separatrices()) {
+      ports.insert(s.halfedges.front());
+      ports.insert(m.opposite(s.halfedges.back()));
+    }
+    for(auto v : m.vertices())
+      if(g.is_singular(v)) singular.insert(v);
+  }
+
+  void operator()(const std::vector<Chain>& chains, const QD::Cycle_report& report)
+  {
+    ++cycles;
+    SCOPED_TRACE("after cycle " + std::to_string(report.cycle));
+    EXPECT_LT(report.energy, last_energy);
+    last_energy = report.energy;
+    EXPECT_EQ(check_rules(*mesh, chains), 0u);
+    std::multiset<halfedge_descriptor> used;
+    for(const Chain& c : chains) {
+      used.insert(c.front());
+      used.insert(mesh->opposite(c.back()));
+    }
+    EXPECT_TRUE(used == ports);
+    const Graph g(*mesh, chains);
+    std::set<vertex_descriptor> s;
+    for(std::size_t n = 0; n < g.number_of_nodes(); ++n)
+      if(g.node(n).kind == QD::Node_kind::singular) s.insert(g.node(n).vertex);
+    EXPECT_TRUE(s == singular);
+    EXPECT_EQ(check_graph(*mesh, g, false), g.number_of_patches());
+    EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
+    EXPECT_EQ(g.number_of_crossings(), report.crossings);
+  }
+};
+
+// Simplifies `g` with `np`, checking every cycle.
+template <class NamedParameters>
+QD::Simplification_statistics simplify_checked(const Mesh& m, Graph& g, const NamedParameters& np)
+{
+  Cycle_checker checker(m, g, QD::measure_separatrix_graph(g, np).energy(5));
+  const std::size_t before = g.number_of_patches();
+  const bool all_rectangles = g.number_of_rectangular_patches() == before;
+  std::function<void(const std::vector<Chain>&, const QD::Cycle_report&)> visit = std::ref(checker);
+  const QD::Simplification_statistics st = QD::simplify_separatrix_graph(g, np.cycle_visitor(visit));
+  EXPECT_EQ(checker.cycles, st.cycles);
+  EXPECT_LE(g.number_of_patches(), before);
+  EXPECT_EQ(check_graph(m, g, false), g.number_of_rectangular_patches());
+  if(all_rectangles) {
+    EXPECT_EQ(g.number_of_rectangular_patches(), g.number_of_patches());
+  }
+  EXPECT_LE(st.energy_after, st.energy_before + 1e-6);
+  EXPECT_NEAR(st.energy_after, QD::measure_separatrix_graph(g, np).energy(5), 1e-6);
+  return st;
+}
+
+QD::Simplification_statistics simplify_checked(const Mesh& m, Graph& g)
+{
+  return simplify_checked(m, g, QD::parameters::drift_weight(5.0));
+}
+
+TEST(Simplify, TwistedCubesReachTheFloor)
+{
+  // The paper's Fig. 4: the entangled graph of a twisted cube simplifies to its 6 faces.
+  for(auto nk : std::vector<std::pair<std::size_t, std::size_t>>{{8, 1}, {16, 3}, {8, 3}}) {
+    SCOPED_TRACE("N = " + std::to_string(nk.first) + ", K = " + std::to_string(nk.second));
+    Mesh m;
+    QD::make_twisted_cube(nk.first, nk.second, m);
+    Graph g = QD::extract_separatrix_graph(m);
+    ASSERT_GT(g.number_of_crossings(), 0u);
+    const auto st = simplify_checked(m, g);
+    EXPECT_EQ(g.number_of_patches(), 6u);
+    EXPECT_EQ(g.number_of_crossings(), 0u);
+    EXPECT_GT(st.cycles, 0u);
+    EXPECT_GT(st.drift_after, 0.0); // the new separatrices drift: the field gave way
+    EXPECT_FALSE(st.budget_exhausted);
+  }
+}
+
+TEST(Simplify, HelicalTorus)
+{
+  Mesh m;
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
+  Graph g = QD::extract_separatrix_graph(m);
+  const std::size_t before = g.number_of_patches();
+  simplify_checked(m, g);
+  EXPECT_LT(g.number_of_patches(), before);
+  EXPECT_GE(long(g.number_of_patches()), g.patch_floor());
+}
+
+TEST(Simplify, NothingToDoOnCleanLayouts)
+{
+  Mesh m;
+  QD::make_twisted_cube(6, 0, m);
+  Graph g = QD::extract_separatrix_graph(m);
+  const auto st = simplify_checked(m, g);
+  EXPECT_EQ(st.cycles, 0u);
+  EXPECT_EQ(g.number_of_patches(), 6u);
+  QD::make_helical_torus(10, 8, 3, {}, m); // no singularity, no separatrix
+  Graph t = QD::extract_separatrix_graph(m);
+  EXPECT_EQ(QD::simplify_separatrix_graph(t).moves, 0u);
+}
+
+TEST(Simplify, BudgetKeepsAConsistentGraph)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
+  for(std::size_t budget : {1, 7, 60}) {
+    Graph g = QD::extract_separatrix_graph(m);
+    const auto st = simplify_checked(m, g, QD::parameters::max_moves(budget));
+    EXPECT_TRUE(st.budget_exhausted);
+    EXPECT_LE(st.moves, budget);
+    EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
+  }
+  Graph g = QD::extract_separatrix_graph(m);
+  const auto st = QD::simplify_separatrix_graph(g, QD::parameters::time_limit(0.0));
+  EXPECT_TRUE(st.budget_exhausted);
+  EXPECT_EQ(g.number_of_patches(), 408u); // nothing done: the input graph stays
+}
+
+TEST(Simplify, FreezeKeepsCreaseSeparatrices)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
+  auto crease = m.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30, crease);
+  Graph g = QD::extract_separatrix_graph(m, CGAL::parameters::edge_is_constrained_map(crease));
+  std::set<Chain> on_crease;
+  for(const auto& s : g.separatrices())
+    if(s.on_crease) on_crease.insert(s.halfedges);
+  ASSERT_GT(on_crease.size(), 0u);
+  simplify_checked(m, g, QD::parameters::feature_handling(QD::Feature_handling::freeze).edge_is_constrained_map(crease));
+  std::set<Chain> after;
+  for(const auto& s : g.separatrices()) after.insert(s.halfedges);
+  for(const Chain& c : on_crease) EXPECT_TRUE(after.count(c)) << "a crease separatrix was deleted";
+  std::cout << "fandisk, freeze at 30 degrees: " << on_crease.size() << " crease separatrices kept, "
+            << g.number_of_patches() << " patches\n";
+  EXPECT_LT(g.number_of_patches(), 408u);
+}
+
+TEST(Simplify, SameInputSameResult)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/drillhole_quad.off", m).has_errors());
+  Graph a = QD::extract_separatrix_graph(m), b = QD::extract_separatrix_graph(m);
+  QD::simplify_separatrix_graph(a);
+  QD::simplify_separatrix_graph(b);
+  EXPECT_TRUE(a.halfedge_chains() == b.halfedge_chains());
+}
+
+// Every shared mesh: invariants after every cycle, never more patches, and the paper's results
+// on its own two inputs (fertility: 253 patches, fandisk: 88).
+TEST(Simplify, SharedMeshes)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  const std::map<std::string, std::size_t> paper = {{"fertility_quad.off", 253}, {"fandisk_quad.off", 88}};
+  for(const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh(entry.path().string(), m).has_errors());
+    Graph g = QD::extract_separatrix_graph(m);
+    const std::size_t before = g.number_of_patches(), crossings = g.number_of_crossings();
+    const auto st = simplify_checked(m, g);
+    std::cout << name << ": X " << crossings << " -> " << g.number_of_crossings() << ", P " << before << " -> "
+              << g.number_of_patches() << " (floor " << g.patch_floor() << "), drift " << st.drift_after << ", "
+              << st.cycles << " cycles, " << st.seconds << " s\n";
+    if(paper.count(name)) {
+      EXPECT_LE(g.number_of_patches(), paper.at(name));
+    }
+  }
+}
+
+TEST(Tool, SimplifyWritesItsOutputsIdentically)
+{
+  const auto dir = fresh_dir("simplify");
+  const std::string in = (dir / "cube.off").string();
+  ASSERT_EQ(run_tool("generate twisted-cube --size 8 --twist 1 -o '" + in + "'").exit_code, 0);
+  std::string first[4];
+  for(int run = 0; run < 2; ++run) {
+    const auto out = dir / ("run" + std::to_string(run));
+    const auto r = run_tool("simplify '" + in + "' -o '" + out.string() + "' --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    const std::string files[4] = {"separatrices_before.obj", "separatrices_after.obj", "patches.ply", "summary.json"};
+    for(int i = 0; i < 4; ++i) {
+      std::string text = slurp(out / files[i]);
+      ASSERT_FALSE(text.empty()) << files[i];
+      if(i == 3) text = text.substr(0, text.find("\"seconds\"")); // timings differ between runs
+      if(run == 0) {
+        first[i] = text;
+      } else {
+        EXPECT_EQ(first[i], text) << files[i] << " differs between runs";
+      }
+    }
+  }
+  const std::string summary = slurp(dir / "run0" / "summary.json");
+  for(const char* kv : {"\"singular_nodes\": 8", "\"genus\": 0", "\"floor\": 6", "\"cycles\": ", "\"moves\": ",
+                        "\"rollbacks\": ", "\"budget_exhausted\": false",
+                        "\"before\": {\"separatrices\": 12, \"crossings\": 154, \"patches\": 160",
+                        "\"after\": {\"separatrices\": 12, \"crossings\": 0, \"patches\": 6"})
+    EXPECT_NE(summary.find(kv), std::string::npos) << kv;
+  // The after OBJ has the input's vertices and one polyline per separatrix.
+  const std::string after = first[1];
+  EXPECT_EQ(std::count(after.begin(), after.end(), 'l'), 12);
+}
+
+TEST(Tool, SimplifyRejectsBadOptions)
+{
+  const auto dir = fresh_dir("simplify_bad");
+  const std::string in = (dir / "cube.off").string();
+  ASSERT_EQ(run_tool("generate twisted-cube --size 4 -o '" + in + "'").exit_code, 0);
+  for(const std::string opts : {"--k -1", "--k abc", "--features melt", "--crease-angle 200", "--max-moves x",
+                                "--opening-scan sideways", "--time-limit nan"}) {
+    const auto out = dir / "out";
+    const auto r = run_tool("simplify '" + in + "' -o '" + out.string() + "' " + opts);
+    EXPECT_EQ(r.exit_code, 2) << opts;
+    EXPECT_FALSE(std::filesystem::exists(out)) << opts << ": nothing may be written on failure";
+  }
+}
+
+} // namespace
