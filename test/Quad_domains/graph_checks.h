@@ -166,6 +166,9 @@ std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge
     auto end_ok = [&](vertex_descriptor v) { return irregular(v) || mesh.is_border(v); };
     if(!end_ok(mesh.source(c.front())) || !end_ok(mesh.target(c.back())))
       fail(name + " does not run from port to port (or to the boundary)");
+    bool on_boundary = true;
+    for(auto h : c) on_boundary = on_boundary && mesh.is_border(mesh.edge(h));
+    if(on_boundary) continue; // the boundary as it is: no rule on its steps
     bool transverse = false;
     int side = 0; // +1 left, -1 right
     for(std::size_t i = 1; i < c.size(); ++i) {
