@@ -101,6 +101,7 @@ private:
       const auto top = queue_.top();
       queue_.pop();
       const Label label = labels_[top.second];
+      if(current_labels_ == 1 && dominated(label)) continue;
       unsigned char& times = settled(label);
       if(times >= current_labels_) continue;
       if(times++ == 0 && label.tag == none) touched_.push_back(flat_key(label));
@@ -136,12 +137,17 @@ private:
     return settled_tagged_[(std::uint64_t(l.tag) << 35) ^ flat_key(l)];
   }
 
+  // A tagged label is dominated by an untagged one settled before it (so no more expensive)
+  // at the same state: that one can do all this one can, taking the same tag at the same conflict.
+  bool dominated(const Label& l) const { return l.tag != none && settled_untagged_[flat_key(l)] > 0; }
+
   double bound(Id tag) const { return tag == none ? untagged_bound_ : layout_->separatrix(tag).energy + budget_; }
 
   void push(const Label& l)
   {
     if(!(l.cost < bound(l.tag))) return;
     if(l.tag == none && settled_untagged_[flat_key(l)] >= current_labels_) return;
+    if(current_labels_ == 1 && dominated(l)) return;
     labels_.push_back(l);
     queue_.emplace(l.cost, std::uint32_t(labels_.size() - 1));
   }
