@@ -14,14 +14,70 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <map>
 #include <queue>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
 namespace Quad_domains {
 namespace internal {
+
+// Counters keyed by 64-bit state keys, with open addressing: the tagged states of one search,
+// cleared in time proportional to what was used (no allocation once warm).
+class State_counter_table
+{
+public:
+  unsigned char& operator[](std::uint64_t key)
+  {
+    if(2 * (used_.size() + 1) > slots_.size()) grow();
+    std::size_t i = slot_of(key);
+    if(!slots_[i].used) {
+      slots_[i] = Slot{key, 0, true};
+      used_.push_back(i);
+    }
+    return slots_[i].count;
+  }
+  unsigned char count(std::uint64_t key) const
+  {
+    if(slots_.empty()) return 0;
+    const std::size_t i = slot_of(key);
+    return slots_[i].used ? slots_[i].count : 0;
+  }
+  void clear()
+  {
+    for(std::size_t i : used_) slots_[i].used = false;
+    used_.clear();
+  }
+
+private:
+  struct Slot
+  {
+    std::uint64_t key = 0;
+    unsigned char count = 0;
+    bool used = false;
+  };
+  std::size_t slot_of(std::uint64_t key) const
+  {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = std::size_t(mix64(key)) & mask;
+    while(slots_[i].used && slots_[i].key != key) i = (i + 1) & mask;
+    return i;
+  }
+  void grow()
+  {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign((std::max)(std::size_t(1024), 2 * old.size()), Slot());
+    used_.clear();
+    for(const Slot& o : old)
+      if(o.used) {
+        const std::size_t i = slot_of(o.key);
+        slots_[i] = o;
+        used_.push_back(i);
+      }
+  }
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> used_;
+};
 
 template <class PolygonMesh>
 struct Move_candidate
@@ -216,7 +272,7 @@ private:
       if(layout_->port_owner(port) != l.tag) return;
       deleted = l.tag;
     }
-    if(found_.count(port)) return;
+    if(std::find(found_.begin(), found_.end(), port) != found_.end()) return;
     std::vector<halfedge_descriptor> path;
     for(std::uint32_t i = li; i != std::uint32_t(-1); i = labels_[i].parent) path.push_back(labels_[i].h);
     std::reverse(path.begin(), path.end());
@@ -224,7 +280,7 @@ private:
       ++self_rejections_;
       return;
     }
-    found_.emplace(port, true);
+    found_.push_back(port);
     out.push_back(Candidate{from_, port, deleted, std::move(path), l.cost});
   }
 
@@ -273,8 +329,8 @@ private:
   std::vector<Label> labels_;
   std::vector<unsigned char> settled_untagged_;
   std::vector<std::size_t> touched_;
-  std::unordered_map<std::uint64_t, unsigned char> settled_tagged_;
-  std::map<halfedge_descriptor, bool> found_;
+  State_counter_table settled_tagged_;
+  std::vector<halfedge_descriptor> found_; // targets already given their best path
   Queue queue_;
   std::vector<std::pair<std::size_t, bool>> visits_;
   std::vector<std::size_t> edges_;
