@@ -30,6 +30,7 @@ test: test-release test-debug
 
 bench: build-release
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_extraction
+	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification
 
 clean:
 	rm -rf build out

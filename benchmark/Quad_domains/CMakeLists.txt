@@ -1,3 +1,5 @@
-add_executable(benchmark_extraction benchmark_extraction.cpp)
-target_link_libraries(benchmark_extraction PRIVATE Quad_domains::Quad_domains)
-target_compile_definitions(benchmark_extraction PRIVATE QUAD_DOMAINS_DATA_DIR="${QUAD_DOMAINS_DATA_DIR}")
+foreach(benchmark benchmark_extraction benchmark_simplification)
+  add_executable(${benchmark} ${benchmark}.cpp)
+  target_link_libraries(${benchmark} PRIVATE Quad_domains::Quad_domains)
+  target_compile_definitions(${benchmark} PRIVATE QUAD_DOMAINS_DATA_DIR="${QUAD_DOMAINS_DATA_DIR}")
+endforeach()
