@@ -512,9 +512,10 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
   auto progress = [&](const QD::Cycle_report& r) {
     if(quiet || r.seconds - last_print < 0.5) return;
     last_print = r.seconds;
-    std::cerr << "simplify: cycle " << r.cycle << ", " << r.crossings << " crossings, energy " << std::fixed
-              << std::setprecision(1) << r.energy << ", " << std::setprecision(1) << r.seconds << " s\n"
-              << std::defaultfloat;
+    std::cerr << "simplify: " << r.cycle << " cycles, " << r.patches << " patches, " << r.crossings
+              << " crossings, energy " << std::fixed << std::setprecision(1) << r.energy;
+    if(r.openings > 0) std::cerr << ", opening " << r.openings_tried << "/" << r.openings << " led nowhere";
+    std::cerr << ", " << r.seconds << " s\n" << std::defaultfloat;
   };
   const auto np = QD::parameters::drift_weight(o.k)
                       .feature_handling(o.features)

@@ -61,6 +61,7 @@ struct Cycle_checker
     EXPECT_EQ(check_graph(*mesh, g, false), g.number_of_patches());
     EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
     EXPECT_EQ(g.number_of_crossings(), report.crossings);
+    EXPECT_EQ(g.number_of_patches(), report.patches);
   }
 };
 

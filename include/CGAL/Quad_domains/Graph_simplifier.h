@@ -34,14 +34,18 @@ struct Simplification_statistics
   double seconds = 0;
 };
 
-/// The state handed to a `cycle_visitor` after each successful cycle.
+/// The state handed to a `cycle_visitor` after each successful cycle, and to `progress` after
+/// each successful cycle and each opening move that led nowhere.
 struct Cycle_report
 {
-  std::size_t cycle;
+  std::size_t cycle;            ///< successful cycles so far
   double energy;
   std::size_t separatrices;
   std::size_t crossings;
-  double seconds; ///< since the simplification started
+  std::size_t patches; ///< crossings + patches - crossings of the input: P - X stays as it is
+  double seconds;      ///< since the simplification started
+  std::size_t openings_tried = 0; ///< in the current scan of opening moves
+  std::size_t openings = 0;       ///< in that scan
 };
 
 namespace internal {
@@ -68,6 +72,7 @@ public:
     Configuration_memory memory = Configuration_memory::whole_run;
     std::function<void(const std::vector<Chain>&, const Cycle_report&)> cycle_visitor;
     std::function<void(const Cycle_report&)> progress;
+    long patches_minus_crossings = 0; // of the input graph, for the reports
   };
 
   Graph_simplifier(Layout& layout, const Settings& settings)
@@ -96,13 +101,17 @@ public:
           break;
         }
         ++stats_.failed_openings;
+        if(settings_.progress) {
+          Cycle_report r = report();
+          r.openings_tried = i + 1;
+          r.openings = openings.size();
+          settings_.progress(r);
+        }
       }
       if(!success || stats_.budget_exhausted) break;
       ++stats_.cycles;
-      const Cycle_report report{stats_.cycles, layout_.total_energy(), layout_.alive_count(), layout_.crossing_count(),
-                                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
-      if(settings_.progress) settings_.progress(report);
-      if(settings_.cycle_visitor) settings_.cycle_visitor(alive_chains(), report);
+      if(settings_.progress) settings_.progress(report());
+      if(settings_.cycle_visitor) settings_.cycle_visitor(alive_chains(), report());
       if(settings_.memory == Configuration_memory::per_cycle) {
         seen_.clear();
         remember();
@@ -124,6 +133,13 @@ public:
   }
 
 private:
+  Cycle_report report() const
+  {
+    return Cycle_report{stats_.cycles, layout_.total_energy(), layout_.alive_count(), layout_.crossing_count(),
+                        std::size_t(long(layout_.crossing_count()) + settings_.patches_minus_crossings),
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()};
+  }
+
   // One applied move, enough to undo it.
   struct Applied
   {
@@ -185,11 +201,8 @@ private:
     ++cycle_moves_;
     remember();
     std::vector<Applied> stack{a};
-    if(depth_first(stack)) {
-      // Separatrices created and deleted again inside the cycle stay dead in the layout; that
-      // only costs memory until the next compaction.
-      return true;
-    }
+    if(depth_first(stack)) return true; // separatrices created and undone inside it stay, dead
+
     undo(stack.back());
     layout_.truncate(count_before);
     return false;

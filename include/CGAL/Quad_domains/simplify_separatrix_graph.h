@@ -78,6 +78,7 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
   settings.memory = choose_parameter(get_parameter(np, internal_np::configuration_memory), settings.memory);
   settings.cycle_visitor = choose_parameter(get_parameter(np, internal_np::cycle_visitor), settings.cycle_visitor);
   settings.progress = choose_parameter(get_parameter(np, internal_np::progress), settings.progress);
+  settings.patches_minus_crossings = long(graph.number_of_patches()) - long(graph.number_of_crossings());
 
   const Separatrix_energy<PolygonMesh> energy(mesh, graph.indices(), k, np);
   internal::Separatrix_layout<PolygonMesh> layout(mesh, graph.indices(), energy);
