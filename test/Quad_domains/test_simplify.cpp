@@ -4,6 +4,7 @@
 #include "test_support.h"
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/simplify_quad_domain.h>
 
 #include <CGAL/Quad_domains/extract_separatrix_graph.h>
@@ -11,6 +12,7 @@
 #include <CGAL/Quad_domains/read_quad_mesh.h>
 #include <CGAL/Quad_domains/simplify_separatrix_graph.h>
 
+#include <array>
 #include <iostream>
 #include <set>
 
@@ -130,6 +132,31 @@ TEST(Simplify, NothingToDoOnCleanLayouts)
   QD::make_helical_torus(10, 8, 3, {}, m); // no singularity, no separatrix
   Graph t = QD::extract_separatrix_graph(m);
   EXPECT_EQ(QD::simplify_separatrix_graph(t).moves, 0u);
+}
+
+TEST(Simplify, BoundaryStaysAsItIs)
+{
+  // A 5 x 5 grid with the middle quad removed: 8 rectangles around the hole, nothing to gain.
+  std::vector<K::Point_3> points;
+  std::vector<std::array<std::size_t, 4>> quads;
+  for(int y = 0; y <= 5; ++y)
+    for(int x = 0; x <= 5; ++x) points.emplace_back(x, y, 0);
+  for(std::size_t y = 0; y < 5; ++y)
+    for(std::size_t x = 0; x < 5; ++x)
+      if(x != 2 || y != 2) quads.push_back({y * 6 + x, y * 6 + x + 1, (y + 1) * 6 + x + 1, (y + 1) * 6 + x});
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, quads, m);
+  Graph g = QD::extract_separatrix_graph(m);
+  std::set<Chain> boundary;
+  for(const auto& s : g.separatrices())
+    if(s.on_boundary) boundary.insert(s.halfedges);
+  simplify_checked(m, g);
+  EXPECT_EQ(g.number_of_patches(), 8u);
+  for(const auto& s : g.separatrices()) {
+    if(s.on_boundary) {
+      EXPECT_TRUE(boundary.count(s.halfedges));
+    }
+  }
 }
 
 TEST(Simplify, BudgetKeepsAConsistentGraph)

@@ -35,8 +35,8 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 /// deletes a separatrix, reconnects open ports along new staircase separatrices that obey R1-R4,
 /// and closes, lowering the energy `k * drift + extension`; the search is depth first with
 /// rollback, and configurations (pairings of ports) seen before with lower or equal energy are
-/// rejected. The singular nodes and their ports stay as they are. `graph` is replaced by the
-/// simplified graph.
+/// rejected. The singular nodes and their ports stay as they are, and so do the separatrices
+/// along the boundary. `graph` is replaced by the simplified graph.
 ///
 /// \param np optional named parameters (from `CGAL::Quad_domains::parameters`) among:
 ///   - `drift_weight`: `k`, default 5 (the paper's value)
@@ -82,7 +82,9 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
 
   const Separatrix_energy<PolygonMesh> energy(mesh, graph.indices(), k, np);
   internal::Separatrix_layout<PolygonMesh> layout(mesh, graph.indices(), energy);
-  for(const auto& s : graph.separatrices()) layout.add(s.halfedges, features == Feature_handling::freeze && s.on_crease);
+  // Boundary separatrices stay as they are; crease ones too when frozen (Sec. 3.7).
+  for(const auto& s : graph.separatrices())
+    layout.add(s.halfedges, s.on_boundary || (features == Feature_handling::freeze && s.on_crease));
 
   internal::Graph_simplifier<PolygonMesh> simplifier(layout, settings);
   const Simplification_statistics stats = simplifier.run();
