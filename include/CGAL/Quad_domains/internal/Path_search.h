@@ -14,7 +14,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <queue>
+#include <functional>
 #include <vector>
 
 namespace CGAL {
@@ -142,7 +142,7 @@ private:
     touched_.clear();
     settled_untagged_.resize(6 * layout_->indices().halfedge_bound(), 0);
     found_.clear();
-    queue_ = Queue();
+    queue_.clear(); // keeps its memory from search to search
     double max_tag_energy = 0;
     for(Id s = 0; s < layout_->number_of_separatrices(); ++s)
       if(layout_->separatrix(s).alive && !layout_->separatrix(s).frozen)
@@ -154,8 +154,9 @@ private:
 
     push(Label{layout_->energy_model().cost_along(from), from, std::uint32_t(-1), none, 0, 0});
     while(!queue_.empty()) {
-      const auto top = queue_.top();
-      queue_.pop();
+      std::pop_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
+      const Entry top = queue_.back();
+      queue_.pop_back();
       const Label label = labels_[top.second];
       if(current_labels_ == 1 && dominated(label)) continue;
       unsigned char& times = settled(label);
@@ -181,7 +182,6 @@ private:
     unsigned char side;       // 0: no drift yet, 1: left, 2: right
   };
   typedef std::pair<double, std::uint32_t> Entry;
-  typedef std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Queue;
 
   std::size_t flat_key(const Label& l) const { return 6 * layout_->indices()(l.h) + 3 * l.transverse + l.side; }
 
@@ -205,7 +205,8 @@ private:
     if(l.tag == none && settled_untagged_[flat_key(l)] >= current_labels_) return;
     if(current_labels_ == 1 && dominated(l)) return;
     labels_.push_back(l);
-    queue_.emplace(l.cost, std::uint32_t(labels_.size() - 1));
+    queue_.emplace_back(l.cost, std::uint32_t(labels_.size() - 1));
+    std::push_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
   }
 
   void expand(std::uint32_t li)
@@ -331,7 +332,7 @@ private:
   std::vector<std::size_t> touched_;
   State_counter_table settled_tagged_;
   std::vector<halfedge_descriptor> found_; // targets already given their best path
-  Queue queue_;
+  std::vector<Entry> queue_; // a binary heap, cheapest first
   std::vector<std::pair<std::size_t, bool>> visits_;
   std::vector<std::size_t> edges_;
 };
