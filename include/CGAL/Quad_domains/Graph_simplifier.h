@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -163,8 +164,8 @@ private:
   bool out_of_budget()
   {
     if(stats_.moves >= settings_.max_moves) stats_.budget_exhausted = true;
-    if(std::isfinite(settings_.time_limit) && (stats_.moves & 15) == 0 &&
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > settings_.time_limit)
+    if(std::isfinite(settings_.time_limit) &&
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= settings_.time_limit)
       stats_.budget_exhausted = true;
     return stats_.budget_exhausted;
   }
