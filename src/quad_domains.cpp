@@ -58,7 +58,7 @@ const char* const main_help =
     "  graph INPUT -o FILE.obj       the separatrices as OBJ polylines over the input's vertices\n"
     "  simplify INPUT -o DIR [...]   simplify the separatrix graph (Sec. 3); writes DIR/summary.json,\n"
     "                                separatrices_before.obj, separatrices_after.obj, patches.ply\n"
-    "  generate KIND [ARGS] -o FILE  write a procedural quad mesh (twisted-cube, helical-torus)\n"
+    "  generate KIND [ARGS] -o FILE  write a procedural quad mesh (twisted-cube, helical-torus, grid)\n"
     "  demo [-o DIR]                 run the pipeline on a generated mesh (default DIR: out/demo)\n"
     "\n"
     "INPUT and FILE are OFF, OBJ or PLY, chosen by extension.\n"
@@ -104,6 +104,9 @@ const std::map<std::string, std::string> command_help = {
      "      U x V torus grid whose rows wrap with a shift of S rows; each --collapse I,J merges\n"
      "      the diagonal of quad (I, J) (valence 6 plus two of valence 3)\n"
      "      (defaults: U = 24, V = 16, S = 5, one collapse at 3,3)\n"
+     "  grid [--nx NX] [--ny NY] [--hole I,J ...]\n"
+     "      flat NX x NY grid of unit quads without the quads listed as holes: a mesh with\n"
+     "      boundaries (defaults: NX = NY = 5, one hole at 2,2)\n"
      "  -o FILE   output mesh, OFF, OBJ or PLY by extension (required)\n"},
     {"demo",
      "usage: quad_domains demo [-o DIR]\n"
@@ -360,7 +363,7 @@ int run_graph(const Arguments& args)
   return 0;
 }
 
-std::pair<std::size_t, std::size_t> parse_pair(const std::string& s)
+std::pair<std::size_t, std::size_t> parse_pair(const std::string& s, const std::string& option)
 {
   const std::size_t comma = s.find(',');
   try {
@@ -370,13 +373,13 @@ std::pair<std::size_t, std::size_t> parse_pair(const std::string& s)
     if(a < 0 || b < 0 || a_used != comma || b_used != s.size() - comma - 1) throw std::invalid_argument("bad");
     return {std::size_t(a), std::size_t(b)};
   } catch(const std::exception&) {
-    throw Bad_usage("--collapse needs I,J (two non-negative integers), not '" + s + "'");
+    throw Bad_usage(option + " needs I,J (two non-negative integers), not '" + s + "'");
   }
 }
 
 int run_generate(const Arguments& args)
 {
-  if(args.positional().size() != 1) throw Bad_usage("generate takes one KIND: twisted-cube or helical-torus");
+  if(args.positional().size() != 1) throw Bad_usage("generate takes one KIND: twisted-cube, helical-torus or grid");
   const std::string kind = args.positional().front();
   const fs::path out = required_output(args, "generate");
   Mesh mesh;
@@ -385,11 +388,16 @@ int run_generate(const Arguments& args)
       QD::make_twisted_cube(args.count("--size", 8), args.count("--twist", 1), mesh);
     } else if(kind == "helical-torus") {
       std::vector<std::pair<std::size_t, std::size_t>> collapses;
-      for(const std::string& c : args.all("--collapse")) collapses.push_back(parse_pair(c));
+      for(const std::string& c : args.all("--collapse")) collapses.push_back(parse_pair(c, "--collapse"));
       if(collapses.empty()) collapses.emplace_back(3, 3);
       QD::make_helical_torus(args.count("--u", 24), args.count("--v", 16), args.count("--shift", 5), collapses, mesh);
+    } else if(kind == "grid") {
+      std::vector<std::pair<std::size_t, std::size_t>> holes;
+      for(const std::string& c : args.all("--hole")) holes.push_back(parse_pair(c, "--hole"));
+      if(args.all("--hole").empty()) holes.emplace_back(2, 2);
+      QD::make_quad_grid(args.count("--nx", 5), args.count("--ny", 5), holes, mesh);
     } else {
-      throw Bad_usage("unknown mesh kind '" + kind + "' (twisted-cube or helical-torus)");
+      throw Bad_usage("unknown mesh kind '" + kind + "' (twisted-cube, helical-torus or grid)");
     }
   } catch(const std::invalid_argument& e) {
     throw Bad_usage(e.what());
@@ -641,7 +649,8 @@ int dispatch(int argc, char** argv)
                                    "--time-limit", "--opening-scan"},
                                   {"--quiet"}));
   if(command == "generate")
-    return run_generate(Arguments(argc, argv, 2, {"-o", "--size", "--twist", "--u", "--v", "--shift", "--collapse"}, {}));
+    return run_generate(
+        Arguments(argc, argv, 2, {"-o", "--size", "--twist", "--u", "--v", "--shift", "--collapse", "--nx", "--ny", "--hole"}, {}));
   return run_demo(Arguments(argc, argv, 2, {"-o"}, {}));
 }
 

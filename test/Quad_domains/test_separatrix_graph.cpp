@@ -230,23 +230,10 @@ TEST(HelicalTorus, RegularTorusHasNoSeparatrix)
 // corners (valence 4 on the boundary) are singular; each hole corner sends two separatrices
 // straight to the outer boundary, where they end at boundary nodes.
 
-Mesh grid_with_hole()
-{
-  std::vector<K::Point_3> points;
-  std::vector<std::array<std::size_t, 4>> quads;
-  for(int y = 0; y <= 5; ++y)
-    for(int x = 0; x <= 5; ++x) points.emplace_back(x, y, 0);
-  for(std::size_t y = 0; y < 5; ++y)
-    for(std::size_t x = 0; x < 5; ++x)
-      if(x != 2 || y != 2) quads.push_back({y * 6 + x, y * 6 + x + 1, (y + 1) * 6 + x + 1, (y + 1) * 6 + x});
-  Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, quads, m);
-  return m;
-}
-
 TEST(Boundary, GridWithHole)
 {
-  const Mesh m = grid_with_hole();
+  Mesh m;
+  QD::make_quad_grid(5, 5, {{2, 2}}, m);
   const Graph g = QD::extract_separatrix_graph(m);
   EXPECT_EQ(g.number_of_boundary_loops(), 2u);
   EXPECT_EQ(g.singular_valences(), (std::map<std::size_t, std::size_t>{{2, 4}, {4, 4}}));

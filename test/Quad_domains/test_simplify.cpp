@@ -4,7 +4,6 @@
 #include "test_support.h"
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/simplify_quad_domain.h>
 
 #include <CGAL/Quad_domains/extract_separatrix_graph.h>
@@ -137,15 +136,8 @@ TEST(Simplify, NothingToDoOnCleanLayouts)
 TEST(Simplify, BoundaryStaysAsItIs)
 {
   // A 5 x 5 grid with the middle quad removed: 8 rectangles around the hole, nothing to gain.
-  std::vector<K::Point_3> points;
-  std::vector<std::array<std::size_t, 4>> quads;
-  for(int y = 0; y <= 5; ++y)
-    for(int x = 0; x <= 5; ++x) points.emplace_back(x, y, 0);
-  for(std::size_t y = 0; y < 5; ++y)
-    for(std::size_t x = 0; x < 5; ++x)
-      if(x != 2 || y != 2) quads.push_back({y * 6 + x, y * 6 + x + 1, (y + 1) * 6 + x + 1, (y + 1) * 6 + x});
   Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, quads, m);
+  QD::make_quad_grid(5, 5, {{2, 2}}, m);
   Graph g = QD::extract_separatrix_graph(m);
   std::set<Chain> boundary;
   for(const auto& s : g.separatrices())

@@ -151,6 +151,31 @@ void make_helical_torus(std::size_t u_size, std::size_t v_size, std::size_t shif
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(kept, quads, mesh);
 }
 
+/// \ingroup PkgQuadDomainsRef
+/// Makes a flat `nx` x `ny` grid of unit quads in the plane z = 0, without the quads `(i, j)`
+/// listed in `holes`: a mesh with boundaries. Its corners have valence 2 and the corners of a
+/// one-quad hole valence 4 on the boundary: both are singular.
+/// \pre `nx >= 1`, `ny >= 1`
+template <class PolygonMesh>
+void make_quad_grid(std::size_t nx, std::size_t ny, const std::vector<std::pair<std::size_t, std::size_t>>& holes,
+                    PolygonMesh& mesh)
+{
+  if(nx < 1 || ny < 1) throw std::invalid_argument("grid: the grid must be at least 1 x 1");
+  typedef typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type Point;
+  std::set<std::pair<std::size_t, std::size_t>> removed(holes.begin(), holes.end());
+  std::vector<Point> points;
+  for(std::size_t y = 0; y <= ny; ++y)
+    for(std::size_t x = 0; x <= nx; ++x) points.emplace_back(double(x), double(y), 0.);
+  std::vector<std::array<std::size_t, 4>> quads;
+  for(std::size_t y = 0; y < ny; ++y)
+    for(std::size_t x = 0; x < nx; ++x)
+      if(!removed.count({x, y}))
+        quads.push_back({y * (nx + 1) + x, y * (nx + 1) + x + 1, (y + 1) * (nx + 1) + x + 1, (y + 1) * (nx + 1) + x});
+  if(quads.empty()) throw std::invalid_argument("grid: every quad is a hole");
+  mesh.clear();
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, quads, mesh);
+}
+
 } // namespace Quad_domains
 } // namespace CGAL
 
