@@ -269,6 +269,12 @@ std::string valences_json(const Graph& g)
   return os.str();
 }
 
+// S - 2c + 2g bounds the patches of closed meshes only: null (JSON) or "-" elsewhere.
+std::string floor_text(const Graph& g, const char* none)
+{
+  return g.number_of_boundary_loops() == 0 ? std::to_string(g.patch_floor()) : std::string(none);
+}
+
 std::string stats_json(const Mesh& mesh, const Graph& g, double seconds)
 {
   std::ostringstream os;
@@ -285,7 +291,7 @@ std::string stats_json(const Mesh& mesh, const Graph& g, double seconds)
      << "  \"crossings\": " << g.number_of_crossings() << ",\n"
      << "  \"patches\": " << g.number_of_patches() << ",\n"
      << "  \"rectangular_patches\": " << g.number_of_rectangular_patches() << ",\n"
-     << "  \"floor\": " << g.patch_floor() << ",\n"
+     << "  \"floor\": " << floor_text(g, "null") << ",\n"
      << "  \"seconds\": {\"extraction\": " << seconds << "}\n"
      << "}\n";
   return os.str();
@@ -310,7 +316,7 @@ std::string stats_table(const Mesh& mesh, const Graph& g)
   row("crossings", std::to_string(g.number_of_crossings()));
   row("patches", std::to_string(g.number_of_patches()));
   row("rectangular patches", std::to_string(g.number_of_rectangular_patches()));
-  row("floor (S - 2c + 2g)", std::to_string(g.patch_floor()));
+  row("floor (S - 2c + 2g)", floor_text(g, "- (not closed)"));
   return os.str();
 }
 
@@ -546,7 +552,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
      << "  \"singular_nodes\": " << r.initial_graph.number_of_singular_nodes() << ",\n"
      << "  \"genus\": " << r.initial_graph.genus() << ",\n"
      << "  \"components\": " << r.initial_graph.number_of_components() << ",\n"
-     << "  \"floor\": " << r.initial_graph.patch_floor() << ",\n"
+     << "  \"floor\": " << floor_text(r.initial_graph, "null") << ",\n"
      << "  \"k\": " << o.k << ",\n"
      << "  \"features\": \"" << (o.features == QD::Feature_handling::none ? "none" : o.features == QD::Feature_handling::freeze ? "freeze" : "snap") << "\",\n"
      << "  \"crease_edges\": " << crease_edges << ",\n"
@@ -590,7 +596,7 @@ std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
   row("rectangular patches", std::to_string(r.before.rectangular_patches), std::to_string(r.after.rectangular_patches));
   row("energy", num(r.before.energy), num(r.after.energy));
   row("drift", num(r.before.drift), num(r.after.drift));
-  os << "  floor (S - 2c + 2g): " << r.initial_graph.patch_floor() << ";  cycles " << r.simplification.cycles
+  os << "  floor (S - 2c + 2g): " << floor_text(r.initial_graph, "- (not closed)") << ";  cycles " << r.simplification.cycles
      << ", moves " << r.simplification.moves << ", rollbacks " << r.simplification.rollbacks
      << (r.simplification.budget_exhausted ? ", stopped by the budget" : "") << ";  " << std::fixed
      << std::setprecision(2) << r.extraction_seconds + r.simplification_seconds << " s\n";

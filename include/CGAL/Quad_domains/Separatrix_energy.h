@@ -116,6 +116,7 @@ public:
   double cost_across(halfedge_descriptor h) const { return across(h).energy(k_); }
 
   /// Measures a chain: a step that turns after an F step is an S step, the turn back after it is F.
+  /// Along the boundary every step is an F step: the boundary is the field's own line there.
   template <class HalfedgeRange>
   Separatrix_measure measure(const HalfedgeRange& chain) const
   {
@@ -123,7 +124,9 @@ public:
     bool transverse = false;
     halfedge_descriptor prev = GT::null_halfedge();
     for(halfedge_descriptor h : chain) {
-      if(prev != GT::null_halfedge() && h != next(opposite(next(prev, *mesh_), *mesh_), *mesh_)) transverse = !transverse;
+      if(prev != GT::null_halfedge() && h != next(opposite(next(prev, *mesh_), *mesh_), *mesh_) &&
+         !(is_border_edge(prev, *mesh_) && is_border_edge(h, *mesh_)))
+        transverse = !transverse;
       m += transverse ? across(h) : along(h);
       prev = h;
     }
