@@ -1,4 +1,4 @@
-foreach(example extract_separatrix_graph)
+foreach(example extract_separatrix_graph simplify_quad_domain)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE Quad_domains::Quad_domains)
   if(BUILD_TESTING)
