@@ -124,7 +124,7 @@ public:
     bool transverse = false;
     halfedge_descriptor prev = GT::null_halfedge();
     for(halfedge_descriptor h : chain) {
-      if(prev != GT::null_halfedge() && h != next(opposite(next(prev, *mesh_), *mesh_), *mesh_) &&
+      if(prev != GT::null_halfedge() && h != internal::straight_ahead(prev, *mesh_) &&
          !(is_border_edge(prev, *mesh_) && is_border_edge(h, *mesh_)))
         transverse = !transverse;
       m += transverse ? across(h) : along(h);

@@ -76,7 +76,7 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
   const auto interior_stop = [&](typename GT::vertex_descriptor w) {
     return singular[index(w)] || bool(is_border(w, mesh));
   };
-  const auto straight = [&](halfedge_descriptor h) { return next(opposite(next(h, mesh), mesh), mesh); };
+  const auto straight = [&](halfedge_descriptor h) { return internal::straight_ahead(h, mesh); };
   for(auto v : vertices(mesh)) {
     if(!singular[index(v)]) continue;
     for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) {
@@ -92,7 +92,8 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
   for(auto v : vertices(mesh))
     if(singular[index(v)] && is_border(v, mesh)) boundary_node[index(v)] = 1;
   const auto along_boundary = [&](halfedge_descriptor h) {
-    return is_border(h, mesh) ? next(h, mesh) : opposite(prev(opposite(h, mesh), mesh), mesh);
+    // The next boundary edge: after a border halfedge its successor, else the turn to the border side.
+    return is_border(h, mesh) ? next(h, mesh) : internal::right_turn(h, mesh);
   };
   const auto boundary_stop = [&](typename GT::vertex_descriptor w) { return boundary_node[index(w)] != 0; };
   auto trace_boundary = [&](halfedge_descriptor h) {

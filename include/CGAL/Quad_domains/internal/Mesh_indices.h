@@ -1,5 +1,6 @@
 // Dense 0-based indices of the vertices, halfedges and faces of a mesh, so that per-element
-// data of the package lives in plain vectors (fast, and independent of the mesh type).
+// data of the package lives in plain vectors (fast, and independent of the mesh type); and the
+// local rules of quad meshes every stage shares: valence, irregular vertices, straight steps.
 #ifndef CGAL_QUAD_DOMAINS_INTERNAL_MESH_INDICES_H
 #define CGAL_QUAD_DOMAINS_INTERNAL_MESH_INDICES_H
 
@@ -61,6 +62,29 @@ std::size_t valence(typename boost::graph_traits<PolygonMesh>::vertex_descriptor
   std::size_t n = 0;
   for(auto h : CGAL::halfedges_around_target(v, mesh)) { (void)h; ++n; }
   return n;
+}
+
+// Steps of a separatrix at the vertex target(h), faces being counter-clockwise: straight on
+// (leaving by the halfedge opposite to h at an interior vertex of valence 4), or turning.
+template <class PolygonMesh>
+typename boost::graph_traits<PolygonMesh>::halfedge_descriptor
+straight_ahead(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& mesh)
+{
+  return next(opposite(next(h, mesh), mesh), mesh);
+}
+
+template <class PolygonMesh>
+typename boost::graph_traits<PolygonMesh>::halfedge_descriptor
+left_turn(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& mesh)
+{
+  return next(h, mesh);
+}
+
+template <class PolygonMesh>
+typename boost::graph_traits<PolygonMesh>::halfedge_descriptor
+right_turn(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& mesh)
+{
+  return opposite(prev(opposite(h, mesh), mesh), mesh);
 }
 
 // Sec. 3.8 and DESIGN.md section 2: irregular (singular) vertices are interior vertices of

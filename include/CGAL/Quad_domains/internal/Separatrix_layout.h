@@ -172,9 +172,9 @@ public:
       f(target(chain[i], *mesh_), chain[i + 1] == straight(chain[i]));
   }
 
-  halfedge_descriptor straight(halfedge_descriptor h) const { return next(opposite(next(h, *mesh_), *mesh_), *mesh_); }
-  halfedge_descriptor left_turn(halfedge_descriptor h) const { return next(h, *mesh_); }
-  halfedge_descriptor right_turn(halfedge_descriptor h) const { return opposite(prev(opposite(h, *mesh_), *mesh_), *mesh_); }
+  halfedge_descriptor straight(halfedge_descriptor h) const { return straight_ahead(h, *mesh_); }
+  halfedge_descriptor left_turn(halfedge_descriptor h) const { return internal::left_turn(h, *mesh_); }
+  halfedge_descriptor right_turn(halfedge_descriptor h) const { return internal::right_turn(h, *mesh_); }
 
   std::uint64_t port_hash(halfedge_descriptor h) const { return mix64(2 * std::uint64_t((*index_)(h)) + 1); }
   std::uint64_t pair_hash(halfedge_descriptor a, halfedge_descriptor b) const
