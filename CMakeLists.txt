@@ -19,6 +19,7 @@ find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED) # the two path searches of a simplification step run side by side
 
 set(QUAD_DOMAINS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Folder of the shared meshes (quad/, tri/); tests skip when absent, unless CI=true")
@@ -32,7 +33,7 @@ add_library(Quad_domains::Quad_domains ALIAS Quad_domains)
 target_include_directories(Quad_domains INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(Quad_domains INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_link_libraries(Quad_domains INTERFACE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)
 target_compile_features(Quad_domains INTERFACE cxx_std_17)
 
 if(QUAD_DOMAINS_BUILD_TOOL)

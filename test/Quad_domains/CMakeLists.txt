@@ -18,3 +18,5 @@ quad_domains_test(test_simplify test_simplify.cpp)
 # The simplification runs on every shared mesh: keep CGAL's assertions (no NDEBUG) but optimise,
 # or the Debug run takes many minutes.
 target_compile_options(test_simplify PRIVATE $<$<CONFIG:Debug>:-O2>)
+quad_domains_test(test_corridors test_corridors.cpp)
+target_compile_options(test_corridors PRIVATE $<$<CONFIG:Debug>:-O2>)

@@ -195,10 +195,37 @@ TEST(Simplify, SameInputSameResult)
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
   Mesh m;
   ASSERT_FALSE(QD::read_quad_mesh(dir + "/drillhole_quad.off", m).has_errors());
-  Graph a = QD::extract_separatrix_graph(m), b = QD::extract_separatrix_graph(m);
-  QD::simplify_separatrix_graph(a);
+  Graph a = QD::extract_separatrix_graph(m), b = QD::extract_separatrix_graph(m), c = QD::extract_separatrix_graph(m);
+  const auto sa = QD::simplify_separatrix_graph(a);
   QD::simplify_separatrix_graph(b);
+  // One thread or two: the searches from the two open ports are independent.
+  const auto sc = QD::simplify_separatrix_graph(c, QD::parameters::number_of_threads(1u));
+  EXPECT_LT(a.number_of_patches(), 216u);
   EXPECT_TRUE(a.halfedge_chains() == b.halfedge_chains());
+  EXPECT_TRUE(a.halfedge_chains() == c.halfedge_chains());
+  EXPECT_EQ(sa.moves, sc.moves);
+  EXPECT_EQ(sa.path_searches, sc.path_searches);
+}
+
+// Retrying every failed opening in every scan, and enumerating moves by the plain mesh search,
+// are slower variants of the same algorithm: they too give consistent graphs (checked after
+// every cycle) with fewer patches.
+TEST(Simplify, SlowerVariants)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
+  for(int variant = 0; variant < 2; ++variant) {
+    SCOPED_TRACE(variant == 0 ? "retry all" : "mesh search");
+    Graph g = QD::extract_separatrix_graph(m);
+    const auto st = variant == 0 ? simplify_checked(m, g, QD::parameters::retry_unchanged_openings(true))
+                                 : simplify_checked(m, g, QD::parameters::candidate_enumeration(QD::Candidate_enumeration::mesh_search));
+    EXPECT_GT(st.cycles, 0u);
+    EXPECT_LE(g.number_of_patches(), 88u);
+    if(variant == 0) {
+      EXPECT_EQ(st.openings_not_retried, 0u);
+    }
+  }
 }
 
 // Every shared mesh: invariants after every cycle, never more patches, and the paper's results

@@ -3,8 +3,10 @@
 #define CGAL_QUAD_DOMAINS_GRAPH_SIMPLIFIER_H
 
 #include <CGAL/Quad_domains/Separatrix_energy.h>
+#include <CGAL/Quad_domains/internal/Corridor.h>
 #include <CGAL/Quad_domains/internal/Path_search.h>
 #include <CGAL/Quad_domains/internal/Separatrix_layout.h>
+#include <CGAL/Quad_domains/internal/Worker_thread.h>
 #include <CGAL/Quad_domains/parameters.h>
 
 #include <algorithm>
@@ -13,6 +15,8 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -24,9 +28,11 @@ struct Simplification_statistics
 {
   std::size_t cycles = 0;         ///< successful cycles (each lowers the energy)
   std::size_t failed_openings = 0; ///< opening moves whose search found no closed cycle
+  std::size_t openings_not_retried = 0; ///< failed before, nothing changed around them since
   std::size_t moves = 0;          ///< moves performed, including those rolled back
   std::size_t rollbacks = 0;      ///< moves undone by the depth-first search (Sec. 3.6)
   std::size_t path_searches = 0;  ///< mesh-level searches for new separatrices
+  std::size_t open_corridors = 0; ///< searches whose corridor could not be walked (every separatrix tried)
   std::size_t rejected_as_seen = 0; ///< moves rejected by the configuration table
   std::size_t cycle_budget_hits = 0; ///< searches cut by `moves_per_cycle`
   bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
@@ -71,14 +77,19 @@ public:
     double time_limit = std::numeric_limits<double>::infinity();
     Opening_scan opening_scan = Opening_scan::restart;
     Configuration_memory memory = Configuration_memory::whole_run;
+    Candidate_enumeration enumeration = Candidate_enumeration::corridors;
+    bool retry_unchanged_openings = false;
+    unsigned threads = std::thread::hardware_concurrency() > 1 ? 2 : 1; // searches run side by side
     std::function<void(const std::vector<Chain>&, const Cycle_report&)> cycle_visitor;
     std::function<void(const Cycle_report&)> progress;
     long patches_minus_crossings = 0; // of the input graph, for the reports
   };
 
   Graph_simplifier(Layout& layout, const Settings& settings)
-    : layout_(layout), search_(layout), settings_(settings)
-  {}
+    : layout_(layout), ports_{Port_enumeration(layout), Port_enumeration(layout)}, settings_(settings)
+  {
+    if(settings_.threads > 1) worker_.reset(new Worker_thread());
+  }
 
   Simplification_statistics run()
   {
@@ -96,6 +107,10 @@ public:
       const std::size_t first = settings_.opening_scan == Opening_scan::resume ? resume_at % (std::max<std::size_t>)(openings.size(), 1) : 0;
       for(std::size_t i = 0; i < openings.size() && !stats_.budget_exhausted; ++i) {
         const std::size_t at = (first + i) % openings.size();
+        if(known_to_fail(openings[at])) {
+          ++stats_.openings_not_retried;
+          continue;
+        }
         if(try_cycle(openings[at])) {
           success = true;
           resume_at = at;
@@ -182,7 +197,57 @@ private:
     e = (std::min)(e, layout_.total_energy());
   }
 
+  // An opening that failed fails again while nothing its searches looked at has changed: the
+  // searches see the same separatrices, so the same moves (up to the configurations seen in
+  // between, which only ever reject more). Not retrying it is what makes the restart scan fast.
+  bool known_to_fail(Id opening) const
+  {
+    return !settings_.retry_unchanged_openings && opening < failed_.size() && failed_[opening].valid;
+  }
+
+  // After a successful cycle: the openings whose searches looked at a vertex of a separatrix
+  // that the cycle deleted or created are worth trying again.
+  void forget_failures_around(const std::vector<Applied>& stack)
+  {
+    changed_.assign(layout_.indices().vertex_bound(), 0);
+    for(const Applied& a : stack)
+      for(Id s : {a.deleted, a.created})
+        if(s != none)
+          for(halfedge_descriptor h : layout_.separatrix(s).halfedges) {
+            changed_[layout_.indices()(source(h, layout_.mesh()))] = 1;
+            changed_[layout_.indices()(target(h, layout_.mesh()))] = 1;
+          }
+    for(Failure& f : failed_)
+      if(f.valid && std::any_of(f.footprint.begin(), f.footprint.end(), [&](std::size_t v) { return changed_[v] != 0; })) {
+        f.valid = false;
+        f.footprint.clear();
+        f.footprint.shrink_to_fit();
+      }
+  }
+
   bool try_cycle(Id opening)
+  {
+    for(Port_enumeration& p : ports_) {
+      p.footprint.clear();
+      p.search.record_footprint(settings_.retry_unchanged_openings ? nullptr : &p.footprint);
+    }
+    std::vector<Applied> stack;
+    const bool closed = try_cycle(opening, stack);
+    std::vector<std::size_t> footprint;
+    for(Port_enumeration& p : ports_) {
+      p.search.record_footprint(nullptr);
+      footprint.insert(footprint.end(), p.footprint.begin(), p.footprint.end());
+    }
+    if(closed) {
+      forget_failures_around(stack);
+    } else if(!footprint.empty() && !stats_.budget_exhausted) { // empty: rejected as seen at once
+      if(failed_.size() <= opening) failed_.resize(opening + 1);
+      failed_[opening] = Failure{true, std::move(footprint)};
+    }
+    return closed;
+  }
+
+  bool try_cycle(Id opening, std::vector<Applied>& stack)
   {
     if(out_of_budget()) return false;
     cycle_start_energy_ = layout_.total_energy();
@@ -201,7 +266,7 @@ private:
     ++stats_.moves;
     ++cycle_moves_;
     remember();
-    std::vector<Applied> stack{a};
+    stack.push_back(a);
     if(depth_first(stack)) return true; // separatrices created and undone inside it stay, dead
 
     undo(stack.back());
@@ -221,9 +286,19 @@ private:
     }
     const halfedge_descriptor open0 = stack.back().open[0], open1 = stack.back().open[1];
     const double budget = cycle_start_energy_ - layout_.total_energy(); // minus the cycle's change
+    if(worker_ != nullptr) {
+      worker_->start([&] { ports_[1].enumerate(open1, open0, budget, settings_.enumeration); });
+      ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
+      worker_->wait();
+    } else {
+      ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
+      ports_[1].enumerate(open1, open0, budget, settings_.enumeration);
+    }
     std::vector<Candidate> candidates;
-    search_.search(open0, open1, budget, candidates);
-    search_.search(open1, open0, budget, candidates);
+    for(Port_enumeration& p : ports_) {
+      candidates.insert(candidates.end(), std::make_move_iterator(p.found.begin()), std::make_move_iterator(p.found.end()));
+      stats_.open_corridors += p.open_corridor ? 1 : 0;
+    }
     stats_.path_searches += 2;
 
     // Resulting total energy of each move.
@@ -285,8 +360,39 @@ private:
     if(a.deleted != none) layout_.revive(a.deleted);
   }
 
+  // The moves from one open port (Sec. 3.5): its corridor tells which separatrices a
+  // continuation may delete; the path search finds the least-energy separatrix to each target.
+  // One per open port, so that both run at once.
+  struct Port_enumeration
+  {
+    explicit Port_enumeration(const Layout& layout) : search(layout), corridor(layout) {}
+
+    void enumerate(halfedge_descriptor from, halfedge_descriptor other, double budget, Candidate_enumeration how)
+    {
+      found.clear();
+      const bool walled = how == Candidate_enumeration::corridors && corridor.walk(from, other);
+      open_corridor = how == Candidate_enumeration::corridors && !walled;
+      search.search(from, other, budget, found, walled ? &corridor : nullptr);
+    }
+
+    Path_search<PolygonMesh> search;
+    Corridor<PolygonMesh> corridor;
+    std::vector<Candidate> found;
+    std::vector<std::size_t> footprint;
+    bool open_corridor = false;
+  };
+
+  struct Failure
+  {
+    bool valid = false;
+    std::vector<std::size_t> footprint; // vertices its searches looked at
+  };
+
   Layout& layout_;
-  Path_search<PolygonMesh> search_;
+  std::vector<Failure> failed_; // per opening separatrix
+  std::vector<char> changed_;
+  Port_enumeration ports_[2];
+  std::unique_ptr<Worker_thread> worker_;
   Settings settings_;
   Simplification_statistics stats_;
   std::unordered_map<std::uint64_t, double> seen_;

@@ -32,6 +32,12 @@ enum class Configuration_memory {
   per_cycle  ///< only those seen in the current cycle
 };
 
+/// How the moves from an open port are enumerated (Sec. 3.5, DESIGN.md section 2).
+enum class Candidate_enumeration {
+  corridors,  ///< walk the port's corridor over the rotation system; delete only wall separatrices
+  mesh_search ///< the plain reference: a mesh-level search that may delete any separatrix
+};
+
 namespace internal_np {
 #define QUAD_DOMAINS_add_named_parameter(X, Y, Z) enum X { Y };
 #include <CGAL/Quad_domains/internal/parameters_interface.h>

@@ -51,6 +51,13 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 ///     current cycle is undone and the last consistent graph is kept (`budget_exhausted`)
 ///   - `opening_scan`: `Opening_scan::restart` (default) or `resume`
 ///   - `configuration_memory`: `Configuration_memory::whole_run` (default) or `per_cycle`
+///   - `retry_unchanged_openings`: `false` (default) skips an opening move that failed before
+///     until a successful cycle changes a separatrix where its searches looked; `true` retries
+///     every opening in every scan
+///   - `candidate_enumeration`: `Candidate_enumeration::corridors` (default, Sec. 3.5) or
+///     `mesh_search`, the slower reference that finds the same moves
+///   - `number_of_threads`: 1, or 2 (default where the machine has two cores or more) to run
+///     the path searches from the two open ports side by side; the result is the same
 ///   - `cycle_visitor`: called after each successful cycle with the halfedge chains of the
 ///     separatrices and a `Cycle_report`
 ///   - `progress`: called after each successful cycle with a `Cycle_report`
@@ -76,6 +83,9 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
   settings.time_limit = choose_parameter(get_parameter(np, internal_np::time_limit), settings.time_limit);
   settings.opening_scan = choose_parameter(get_parameter(np, internal_np::opening_scan), settings.opening_scan);
   settings.memory = choose_parameter(get_parameter(np, internal_np::configuration_memory), settings.memory);
+  settings.retry_unchanged_openings = choose_parameter(get_parameter(np, internal_np::retry_unchanged_openings), settings.retry_unchanged_openings);
+  settings.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), settings.threads);
+  settings.enumeration = choose_parameter(get_parameter(np, internal_np::candidate_enumeration), settings.enumeration);
   settings.cycle_visitor = choose_parameter(get_parameter(np, internal_np::cycle_visitor), settings.cycle_visitor);
   settings.progress = choose_parameter(get_parameter(np, internal_np::progress), settings.progress);
   settings.patches_minus_crossings = long(graph.number_of_patches()) - long(graph.number_of_crossings());

@@ -10,6 +10,7 @@
 #ifndef CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
 #define CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
 
+#include <CGAL/Quad_domains/internal/Corridor.h>
 #include <CGAL/Quad_domains/internal/Separatrix_layout.h>
 
 #include <algorithm>
@@ -44,7 +45,15 @@ public:
   }
   void clear()
   {
-    for(std::size_t i : used_) slots_[i].used = false;
+    // A table much larger than the last search needed scatters the next ones over memory:
+    // shrink it then (cache misses, not probes, are what a lookup costs).
+    std::size_t fit = 1024;
+    while(fit < 4 * used_.size()) fit *= 2;
+    if(slots_.size() > 8 * fit) {
+      slots_.assign(fit, Slot());
+    } else {
+      for(std::size_t i : used_) slots_[i].used = false;
+    }
     used_.clear();
   }
 
@@ -115,8 +124,12 @@ public:
   /// less than `budget`, and every port of a deletable separatrix s (a continuation) if the
   /// path costs less than E(s) + budget. `budget` is minus the energy change of the cycle so
   /// far, so a move is valid when the cycle stays strictly below its starting energy.
-  void search(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out)
+  /// With `corridor` (walked from `from`), only its wall separatrices may be deleted: the fast
+  /// enumeration of Sec. 3.5; without, every deletable separatrix is tried (the reference).
+  void search(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out,
+              const Corridor<PolygonMesh>* corridor = nullptr)
   {
+    corridor_ = corridor;
     // Settling each state once is exact unless a best path was rejected for crossing itself;
     // that is rare, so only then search again with more labels per state.
     const std::size_t size = out.size();
@@ -128,6 +141,18 @@ public:
   }
 
   std::size_t repeated_searches() const { return repeated_; }
+
+  /// From now on, appends to `vertices` (once each) the index of every vertex a search looks
+  /// at: what its result depends on, besides the energies of the separatrices met there.
+  void record_footprint(std::vector<std::size_t>* vertices)
+  {
+    footprint_ = vertices;
+    if(++footprint_stamp_ == 0) {
+      seen_at_.assign(seen_at_.size(), 0);
+      footprint_stamp_ = 1;
+    }
+    seen_at_.resize(layout_->indices().vertex_bound(), 0);
+  }
 
 private:
   void run(halfedge_descriptor from, halfedge_descriptor other_open, double budget, unsigned labels_per_state,
@@ -144,14 +169,19 @@ private:
     found_.clear();
     queue_.clear(); // keeps its memory from search to search
     double max_tag_energy = 0;
-    for(Id s = 0; s < layout_->number_of_separatrices(); ++s)
-      if(layout_->separatrix(s).alive && !layout_->separatrix(s).frozen)
-        max_tag_energy = (std::max)(max_tag_energy, layout_->separatrix(s).energy);
+    auto widen = [&](Id s) {
+      if(taggable(s)) max_tag_energy = (std::max)(max_tag_energy, layout_->separatrix(s).energy);
+    };
+    if(corridor_ != nullptr)
+      for(Id s : corridor_->wall_separatrices()) widen(s);
+    else
+      for(Id s = 0; s < layout_->number_of_separatrices(); ++s) widen(s);
     untagged_bound_ = budget + max_tag_energy;
     budget_ = budget;
     from_ = from;
     other_open_ = other_open;
 
+    if(footprint_ != nullptr) note(source(from, *mesh_));
     push(Label{layout_->energy_model().cost_along(from), from, std::uint32_t(-1), none, 0, 0});
     while(!queue_.empty()) {
       std::pop_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
@@ -163,12 +193,22 @@ private:
       if(times >= current_labels_) continue;
       if(times++ == 0 && label.tag == none) touched_.push_back(flat_key(label));
       const vertex_descriptor x = target(label.h, *mesh_);
+      if(footprint_ != nullptr) note(x);
       if(layout_->is_singular(x)) {
         if(label.transverse == 0) accept(top.second, out);
         continue;
       }
       if(layout_->is_on_border(x)) continue; // boundaries: a later stage
       expand(top.second);
+    }
+  }
+
+  void note(vertex_descriptor v)
+  {
+    const std::size_t i = layout_->indices()(v);
+    if(seen_at_[i] != footprint_stamp_) {
+      seen_at_[i] = footprint_stamp_;
+      footprint_->push_back(i);
     }
   }
 
@@ -196,6 +236,13 @@ private:
   // A tagged label is dominated by an untagged one settled before it (so no more expensive)
   // at the same state: that one can do all this one can, taking the same tag at the same conflict.
   bool dominated(const Label& l) const { return l.tag != none && settled_untagged_[flat_key(l)] > 0; }
+
+  // Whether a path may take `s` as its tag: a live separatrix a move may delete, on the
+  // corridor's walls when there is one.
+  bool taggable(Id s) const
+  {
+    return layout_->separatrix(s).alive && !layout_->separatrix(s).frozen && (corridor_ == nullptr || corridor_->on_wall(s));
+  }
 
   double bound(Id tag) const { return tag == none ? untagged_bound_ : layout_->separatrix(tag).energy + budget_; }
 
@@ -238,7 +285,10 @@ private:
     auto need_gone = [&](Id s) {
       if(s == tag) return true;
       if(tag != none) return false;
-      if(must == none) must = s;
+      if(must == none) {
+        if(!taggable(s)) return false;
+        must = s;
+      }
       return must == s;
     };
     const Id owner = layout_->edge_owner(out);
@@ -254,10 +304,9 @@ private:
       if(chosen != none) return 0;
       int k = 0;
       for(Id s : {p[0].separatrix, p[1].separatrix})
-        if(!layout_->separatrix(s).frozen && (k == 0 || tags[0] != s)) tags[k++] = s;
+        if(taggable(s) && (k == 0 || tags[0] != s)) tags[k++] = s;
       return k;
     }
-    if(chosen != none && layout_->separatrix(chosen).frozen) return 0;
     tags[0] = chosen;
     return 1;
   }
@@ -323,6 +372,10 @@ private:
 
   const Layout* layout_;
   const PolygonMesh* mesh_;
+  const Corridor<PolygonMesh>* corridor_ = nullptr;
+  std::vector<std::size_t>* footprint_ = nullptr;
+  std::vector<unsigned> seen_at_;
+  unsigned footprint_stamp_ = 0;
   unsigned labels_per_state_, current_labels_ = 1;
   std::size_t self_rejections_ = 0, repeated_ = 0;
   double untagged_bound_ = 0, budget_ = 0;

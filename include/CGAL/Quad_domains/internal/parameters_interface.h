@@ -8,5 +8,8 @@ QUAD_DOMAINS_add_named_parameter(moves_per_cycle_t, moves_per_cycle, moves_per_c
 QUAD_DOMAINS_add_named_parameter(time_limit_t, time_limit, time_limit)
 QUAD_DOMAINS_add_named_parameter(opening_scan_t, opening_scan, opening_scan)
 QUAD_DOMAINS_add_named_parameter(configuration_memory_t, configuration_memory, configuration_memory)
+QUAD_DOMAINS_add_named_parameter(candidate_enumeration_t, candidate_enumeration, candidate_enumeration)
+QUAD_DOMAINS_add_named_parameter(retry_unchanged_openings_t, retry_unchanged_openings, retry_unchanged_openings)
+QUAD_DOMAINS_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)
 QUAD_DOMAINS_add_named_parameter(cycle_visitor_t, cycle_visitor, cycle_visitor)
 QUAD_DOMAINS_add_named_parameter(progress_t, progress, progress)

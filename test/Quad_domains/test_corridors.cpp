@@ -1,0 +1,170 @@
+// The fast enumeration of moves (corridors walked over the rotation system, Sec. 3.5) against
+// the plain mesh-level reference: on every shared mesh, from every open port met at the root
+// of a cycle and one and two moves deep, the same closing moves and continuations to the
+// singular nodes on the walls, with the same energies; no move the reference does not find.
+#include "graph_checks.h"
+#include "test_support.h"
+
+#include <CGAL/Quad_domains/extract_separatrix_graph.h>
+#include <CGAL/Quad_domains/generate_quad_meshes.h>
+#include <CGAL/Quad_domains/internal/Corridor.h>
+#include <CGAL/Quad_domains/internal/Path_search.h>
+#include <CGAL/Quad_domains/read_quad_mesh.h>
+
+#include <chrono>
+#include <map>
+#include <utility>
+
+namespace {
+
+using namespace quad_domains_test;
+namespace QD = CGAL::Quad_domains;
+typedef QD::internal::Separatrix_layout<Mesh> Layout;
+typedef QD::internal::Path_search<Mesh> Search;
+typedef Search::Candidate Candidate;
+typedef Layout::Id Id;
+
+struct Comparison
+{
+  std::size_t searches = 0, walled = 0, moves = 0, missed = 0, other_energy = 0, extra = 0;
+  std::size_t missed_in_corridor = 0;
+  double reference_seconds = 0, fast_seconds = 0;
+  std::size_t beyond_paper = 0; // continuations to a port that is not a node on the walls (allowed)
+};
+
+class Comparer
+{
+public:
+  Comparer(const Mesh& m, Layout& layout) : mesh_(m), layout_(layout), reference_(layout), fast_(layout), corridor_(layout) {}
+
+  // Compares both enumerations from the two open ports, then goes `depth` moves deeper along the
+  // reference's best continuations.
+  void compare(halfedge_descriptor a, halfedge_descriptor b, double budget, int depth, Comparison& c)
+  {
+    std::vector<Candidate> reference;
+    for(auto [from, other] : {std::make_pair(a, b), std::make_pair(b, a)}) {
+      std::vector<Candidate> r, f;
+      auto t0 = std::chrono::steady_clock::now();
+      reference_.search(from, other, budget, r);
+      auto t1 = std::chrono::steady_clock::now();
+      c.reference_seconds += std::chrono::duration<double>(t1 - t0).count();
+      ++c.searches;
+      const bool walled = corridor_.walk(from, other);
+      c.walled += walled ? 1 : 0;
+      fast_.search(from, other, budget, f, walled ? &corridor_ : nullptr);
+      c.fast_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      std::map<std::pair<halfedge_descriptor, Id>, double> found, wanted;
+      for(const Candidate& x : f) found[{x.to, x.deleted}] = x.energy;
+      const auto& targets = corridor_.target_ports();
+      for(const Candidate& x : r) {
+        ++c.moves;
+        wanted[{x.to, x.deleted}] = x.energy;
+        if(walled && x.deleted != Layout::none && std::find(targets.begin(), targets.end(), x.to) == targets.end())
+          ++c.beyond_paper;
+        const auto it = found.find({x.to, x.deleted});
+        if(it == found.end()) {
+          ++c.missed;
+          if(!walled || x.deleted == Layout::none || std::find(targets.begin(), targets.end(), x.to) != targets.end())
+            ++c.missed_in_corridor;
+        } else if(std::abs(it->second - x.energy) > 1e-9 * (1 + x.energy))
+          ++c.other_energy;
+
+      }
+      for(const auto& x : found) c.extra += wanted.count(x.first) ? 0 : 1;
+      reference.insert(reference.end(), r.begin(), r.end());
+    }
+    if(depth == 0) return;
+    // One step deeper along the best valid continuation, as the search would take it.
+    const Candidate* best = nullptr;
+    double best_change = 0;
+    for(const Candidate& x : reference) {
+      if(x.deleted == Layout::none) continue;
+      const double change = x.energy - layout_.separatrix(x.deleted).energy;
+      if(change < budget && (best == nullptr || change < best_change)) {
+        best = &x;
+        best_change = change;
+      }
+    }
+    if(best == nullptr) return;
+    const halfedge_descriptor other = best->from == a ? b : a;
+    const halfedge_descriptor freed =
+        layout_.first_port(best->deleted) == best->to ? layout_.last_port(best->deleted) : layout_.first_port(best->deleted);
+    const Id deleted = best->deleted;
+    const std::size_t count = layout_.number_of_separatrices();
+    layout_.kill(deleted);
+    const Id created = layout_.add(best->path);
+    compare(other, freed, budget - best_change, depth - 1, c);
+    layout_.kill(created);
+    layout_.truncate(count);
+    layout_.revive(deleted);
+  }
+
+private:
+  const Mesh& mesh_;
+  Layout& layout_;
+  Search reference_, fast_;
+  QD::internal::Corridor<Mesh> corridor_;
+};
+
+Comparison compare_on(const Mesh& m)
+{
+  const Graph g = QD::extract_separatrix_graph(m);
+  const QD::Separatrix_energy<Mesh> energy(m, g.indices(), 5.0, CGAL::parameters::default_values());
+  Layout layout(m, g.indices(), energy);
+  for(const auto& s : g.separatrices()) layout.add(s.halfedges, s.on_boundary);
+  Comparer comparer(m, layout);
+  Comparison c;
+  const std::size_t n = layout.number_of_separatrices();
+  for(Id s = 0; s < n; ++s) {
+    if(layout.separatrix(s).frozen) continue;
+    const halfedge_descriptor a = layout.first_port(s), b = layout.last_port(s);
+    const double e = layout.separatrix(s).energy;
+    layout.kill(s);
+    comparer.compare(a, b, e, 2, c);
+    layout.revive(s);
+  }
+  return c;
+}
+
+void expect_same_moves(const std::string& name, const Mesh& m)
+{
+  SCOPED_TRACE(name);
+  const Comparison c = compare_on(m);
+  std::cout << name << ": " << c.searches << " searches (" << c.walled << " with a walled corridor), " << c.moves
+            << " moves of the reference (" << c.beyond_paper << " continuations beyond the paper's wall nodes), "
+            << c.missed << " missed (" << c.missed_in_corridor << " to a wall node), " << c.other_energy << " with another energy; " << c.reference_seconds << " s vs " << c.fast_seconds << " s\n";
+  EXPECT_GT(c.moves, 0u);
+  // Every move of the paper's corridors, and every closing move, with the reference's energy;
+  // the reference may also reach ports beyond the corridor (DESIGN.md: an allowed superset).
+  EXPECT_EQ(c.missed_in_corridor, 0u);
+  EXPECT_LE(c.missed, c.beyond_paper);
+  EXPECT_EQ(c.other_energy, 0u);
+  EXPECT_EQ(c.extra, 0u);
+}
+
+TEST(Corridors, SameMovesAsTheMeshSearchOnSharedMeshes)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  std::vector<std::filesystem::path> files;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for(const auto& file : files) {
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
+    if(QD::extract_separatrix_graph(m).number_of_separatrices() == 0) continue;
+    expect_same_moves(file.filename().string(), m);
+  }
+}
+
+TEST(Corridors, SameMovesAsTheMeshSearchOnGeneratedMeshes)
+{
+  Mesh m;
+  QD::make_twisted_cube(8, 1, m);
+  expect_same_moves("twisted cube 8/1", m);
+  QD::make_twisted_cube(16, 3, m);
+  expect_same_moves("twisted cube 16/3", m);
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
+  expect_same_moves("helical torus", m);
+}
+
+} // namespace
