@@ -4,7 +4,7 @@ RELEASE_DIR := build/release
 DEBUG_DIR := build/debug
 CMAKE_FLAGS ?=
 
-.PHONY: deps demo test build-release build-debug test-release test-debug bench clean
+.PHONY: deps demo test build-release build-debug test-release test-debug bench results clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -31,6 +31,10 @@ test: test-release test-debug
 bench: build-release
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_extraction
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification
+
+# The results table of the documentation, measured again on this machine.
+results: build-release
+	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification > doc/Quad_domains/simplification_results.txt
 
 clean:
 	rm -rf build out
