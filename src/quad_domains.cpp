@@ -30,6 +30,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <unistd.h>
@@ -94,6 +95,8 @@ const std::map<std::string, std::string> command_help = {
      "  --max-moves N         budget of moves for the whole run (default: none)\n"
      "  --time-limit S        budget of seconds for the simplification (default: none)\n"
      "  --opening-scan MODE   restart (default) or resume: where the next cycle's opening scan starts\n"
+     "  --threads N           1, or 2 to run the two path searches of each step side by side (default:\n"
+     "                        2 on a machine with two cores or more); the result is the same\n"
      "  --quiet               no progress on stderr\n"},
     {"generate",
      "usage: quad_domains generate KIND [ARGS] -o FILE\n"
@@ -448,6 +451,7 @@ struct Simplify_options
   std::size_t max_moves = std::numeric_limits<std::size_t>::max();
   double time_limit = std::numeric_limits<double>::infinity();
   QD::Opening_scan opening_scan = QD::Opening_scan::restart;
+  unsigned threads = std::thread::hardware_concurrency() > 1 ? 2 : 1;
   bool quiet = false;
 };
 
@@ -469,6 +473,9 @@ Simplify_options simplify_options(const Arguments& args)
   if(scan == "restart") o.opening_scan = QD::Opening_scan::restart;
   else if(scan == "resume") o.opening_scan = QD::Opening_scan::resume;
   else throw Bad_usage("--opening-scan takes restart or resume, not '" + scan + "'");
+  const std::size_t threads = args.count("--threads", o.threads);
+  if(threads < 1 || threads > 2) throw Bad_usage("--threads takes 1 or 2");
+  o.threads = unsigned(threads);
   o.quiet = args.flag("--quiet");
   return o;
 }
@@ -538,6 +545,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .max_moves(o.max_moves)
                       .time_limit(o.time_limit)
                       .opening_scan(o.opening_scan)
+                      .number_of_threads(o.threads)
                       .progress(std::function<void(const QD::Cycle_report&)>(progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
   const double total = seconds_since(t0) + read_seconds;
@@ -654,7 +662,7 @@ int dispatch(int argc, char** argv)
   if(command == "simplify")
     return run_simplify(Arguments(argc, argv, 2,
                                   {"-o", "--k", "--features", "--crease-angle", "--moves-per-cycle", "--max-moves",
-                                   "--time-limit", "--opening-scan"},
+                                   "--time-limit", "--opening-scan", "--threads"},
                                   {"--quiet"}));
   if(command == "generate")
     return run_generate(

@@ -259,7 +259,8 @@ TEST(Tool, SimplifyWritesItsOutputsIdentically)
   std::string first[4];
   for(int run = 0; run < 2; ++run) {
     const auto out = dir / ("run" + std::to_string(run));
-    const auto r = run_tool("simplify '" + in + "' -o '" + out.string() + "' --quiet");
+    // The second run on one thread: the same outputs.
+    const auto r = run_tool("simplify '" + in + "' -o '" + out.string() + "' --quiet" + (run == 1 ? " --threads 1" : ""));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     const std::string files[4] = {"separatrices_before.obj", "separatrices_after.obj", "patches.ply", "summary.json"};
@@ -291,7 +292,7 @@ TEST(Tool, SimplifyRejectsBadOptions)
   const std::string in = (dir / "cube.off").string();
   ASSERT_EQ(run_tool("generate twisted-cube --size 4 -o '" + in + "'").exit_code, 0);
   for(const std::string opts : {"--k -1", "--k abc", "--features melt", "--crease-angle 200", "--max-moves x",
-                                "--opening-scan sideways", "--time-limit nan"}) {
+                                "--opening-scan sideways", "--time-limit nan", "--threads 3", "--threads 0"}) {
     const auto out = dir / "out";
     const auto r = run_tool("simplify '" + in + "' -o '" + out.string() + "' " + opts);
     EXPECT_EQ(r.exit_code, 2) << opts;
