@@ -75,19 +75,17 @@ private:
     }
   }
 
-  // The halfedges of separatrix `s` in the direction that leaves by `h` (a halfedge of s).
-  std::vector<halfedge_descriptor> from(Id s, halfedge_descriptor h) const
+  // Along separatrix `s` from its port `h`: the halfedge that reaches the first crossing, or
+  // its far port.
+  halfedge_descriptor first_arc_end(Id s, halfedge_descriptor h) const
   {
     const auto& chain = layout_->separatrix(s).halfedges;
-    for(std::size_t i = 0; i < chain.size(); ++i)
-      if(chain[i] == h) return std::vector<halfedge_descriptor>(chain.begin() + i, chain.end());
-    std::vector<halfedge_descriptor> out;
-    bool on = false;
-    for(std::size_t i = chain.size(); i-- > 0;) {
-      on = on || chain[i] == opposite(h, *mesh_);
-      if(on) out.push_back(opposite(chain[i], *mesh_));
+    const bool forward = chain.front() == h;
+    for(std::size_t i = 0; i < chain.size(); ++i) {
+      const halfedge_descriptor g = forward ? chain[i] : opposite(chain[chain.size() - 1 - i], *mesh_);
+      if(i + 1 == chain.size() || layout_->passage_count(target(g, *mesh_)) == 2) return g;
     }
-    return out;
+    return h;
   }
 
   bool walk_wall(halfedge_descriptor t, int turn)
@@ -97,11 +95,7 @@ private:
     if(s1 == none) return false;
     mark(s1);
     // The arc of t1 ends at the first crossing along its separatrix, or at its far port.
-    halfedge_descriptor in = halfedge_descriptor();
-    for(halfedge_descriptor h : from(s1, t1)) {
-      in = h;
-      if(layout_->passage_count(target(h, *mesh_)) == 2) break;
-    }
+    halfedge_descriptor in = first_arc_end(s1, t1);
     halfedge_descriptor g = rotate(opposite(in, *mesh_), turn); // t1''
     for(std::size_t steps = 0; steps <= 2 * layout_->number_of_separatrices(); ++steps) {
       const Id s = layout_->edge_owner(g);

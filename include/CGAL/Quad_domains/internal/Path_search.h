@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -182,12 +183,12 @@ private:
     other_open_ = other_open;
 
     if(footprint_ != nullptr) note(source(from, *mesh_));
-    push(Label{layout_->energy_model().cost_along(from), from, std::uint32_t(-1), none, 0, 0});
+    push(Label{layout_->cost_along(from), from, std::uint32_t(-1), none, 0, 0});
     while(!queue_.empty()) {
       std::pop_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
-      const Entry top = queue_.back();
+      const std::uint32_t top = label_of(queue_.back());
       queue_.pop_back();
-      const Label label = labels_[top.second];
+      const Label label = labels_[top];
       if(current_labels_ == 1 && dominated(label)) continue;
       unsigned char& times = settled(label);
       if(times >= current_labels_) continue;
@@ -195,11 +196,11 @@ private:
       const vertex_descriptor x = target(label.h, *mesh_);
       if(footprint_ != nullptr) note(x);
       if(layout_->is_singular(x)) {
-        if(label.transverse == 0) accept(top.second, out);
+        if(label.transverse == 0) accept(top, out);
         continue;
       }
       if(layout_->is_on_border(x)) continue; // boundaries: a later stage
-      expand(top.second);
+      expand(top);
     }
   }
 
@@ -221,7 +222,22 @@ private:
     unsigned char transverse; // 1 if h is an S step
     unsigned char side;       // 0: no drift yet, 1: left, 2: right
   };
+  // (cost, label index) as one integer where the compiler has one, so that the heap compares
+  // once: the bits of a non-negative double order like the double.
+#ifdef __SIZEOF_INT128__
+  __extension__ typedef unsigned __int128 Entry;
+  static Entry entry(double cost, std::uint32_t label)
+  {
+    std::uint64_t bits;
+    std::memcpy(&bits, &cost, sizeof bits);
+    return (Entry(bits) << 32) | label;
+  }
+  static std::uint32_t label_of(Entry e) { return std::uint32_t(e); }
+#else
   typedef std::pair<double, std::uint32_t> Entry;
+  static Entry entry(double cost, std::uint32_t label) { return Entry(cost, label); }
+  static std::uint32_t label_of(const Entry& e) { return e.second; }
+#endif
 
   std::size_t flat_key(const Label& l) const { return 6 * layout_->indices()(l.h) + 3 * l.transverse + l.side; }
 
@@ -252,27 +268,27 @@ private:
     if(l.tag == none && settled_untagged_[flat_key(l)] >= current_labels_) return;
     if(current_labels_ == 1 && dominated(l)) return;
     labels_.push_back(l);
-    queue_.emplace_back(l.cost, std::uint32_t(labels_.size() - 1));
+    queue_.push_back(entry(l.cost, std::uint32_t(labels_.size() - 1)));
     std::push_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
   }
 
   void expand(std::uint32_t li)
   {
     const Label l = labels_[li];
-    auto go = [&](halfedge_descriptor out, bool transverse, unsigned char side) {
+    auto go = [&](halfedge_descriptor out, bool straight, bool transverse, unsigned char side) {
       Id tags[2];
-      const int n = successor_tags(l.h, out, out == layout_->straight(l.h), l.tag, tags);
-      const double cost = l.cost + (transverse ? layout_->energy_model().cost_across(out)
-                                               : layout_->energy_model().cost_along(out));
+      const int n = successor_tags(l.h, out, straight, l.tag, tags);
+      if(n == 0) return;
+      const double cost = l.cost + (transverse ? layout_->cost_across(out) : layout_->cost_along(out));
       for(int i = 0; i < n; ++i) push(Label{cost, out, li, tags[i], (unsigned char)(transverse ? 1 : 0), side});
     };
     if(l.transverse) {
       // After an S step, the turn back to the reference direction (the opposite turn).
-      go(l.side == 1 ? layout_->right_turn(l.h) : layout_->left_turn(l.h), false, l.side);
+      go(l.side == 1 ? layout_->right_turn(l.h) : layout_->left_turn(l.h), false, false, l.side);
     } else {
-      go(layout_->straight(l.h), false, l.side);
-      if(l.side != 2) go(layout_->left_turn(l.h), true, 1);
-      if(l.side != 1) go(layout_->right_turn(l.h), true, 2);
+      go(layout_->straight(l.h), true, false, l.side);
+      if(l.side != 2) go(layout_->left_turn(l.h), false, true, 1);
+      if(l.side != 1) go(layout_->right_turn(l.h), false, true, 2);
     }
   }
 
@@ -349,7 +365,7 @@ private:
     }
     std::sort(edges_.begin(), edges_.end());
     if(std::adjacent_find(edges_.begin(), edges_.end()) != edges_.end()) return false;
-    std::vector<std::pair<std::size_t, bool>> sorted = visits_;
+    std::vector<std::pair<std::size_t, bool>>& sorted = visits_;
     std::sort(sorted.begin(), sorted.end());
     for(std::size_t i = 0; i + 1 < sorted.size(); ++i) {
       if(sorted[i].first != sorted[i + 1].first) continue;

@@ -58,8 +58,13 @@ public:
                     const Separatrix_energy<PolygonMesh>& energy)
     : mesh_(&mesh), index_(&index), energy_(&energy),
       edge_owner_(index.halfedge_bound(), none), port_owner_(index.halfedge_bound(), none),
-      passages_(index.vertex_bound()), singular_(index.vertex_bound(), 0), border_(index.vertex_bound(), 0)
+      passages_(index.vertex_bound()), singular_(index.vertex_bound(), 0), border_(index.vertex_bound(), 0),
+      steps_(index.halfedge_bound())
   {
+    // The three steps from each halfedge, looked up millions of times by the path search.
+    for(halfedge_descriptor h : halfedges(mesh))
+      steps_[index(h)] = Steps{straight_ahead(h, mesh), internal::left_turn(h, mesh), internal::right_turn(h, mesh),
+                               energy.cost_along(h), energy.cost_across(h)};
     for(vertex_descriptor v : vertices(mesh)) {
       singular_[index(v)] = is_irregular(v, mesh) ? 1 : 0;
       border_[index(v)] = is_border(v, mesh) ? 1 : 0;
@@ -172,9 +177,12 @@ public:
       f(target(chain[i], *mesh_), chain[i + 1] == straight(chain[i]));
   }
 
-  halfedge_descriptor straight(halfedge_descriptor h) const { return straight_ahead(h, *mesh_); }
-  halfedge_descriptor left_turn(halfedge_descriptor h) const { return internal::left_turn(h, *mesh_); }
-  halfedge_descriptor right_turn(halfedge_descriptor h) const { return internal::right_turn(h, *mesh_); }
+  halfedge_descriptor straight(halfedge_descriptor h) const { return steps_[(*index_)(h)].straight; }
+  halfedge_descriptor left_turn(halfedge_descriptor h) const { return steps_[(*index_)(h)].left; }
+  halfedge_descriptor right_turn(halfedge_descriptor h) const { return steps_[(*index_)(h)].right; }
+  /// The energies of `h` as an F step and as an S step (Separatrix_energy).
+  double cost_along(halfedge_descriptor h) const { return steps_[(*index_)(h)].along; }
+  double cost_across(halfedge_descriptor h) const { return steps_[(*index_)(h)].across; }
 
   std::uint64_t port_hash(halfedge_descriptor h) const { return mix64(2 * std::uint64_t((*index_)(h)) + 1); }
   std::uint64_t pair_hash(halfedge_descriptor a, halfedge_descriptor b) const
@@ -185,6 +193,12 @@ public:
   }
 
 private:
+  struct Steps
+  {
+    halfedge_descriptor straight, left, right;
+    double along, across;
+  };
+
   struct Vertex_passages
   {
     std::array<Passage, 2> p;
@@ -204,6 +218,7 @@ private:
   std::vector<Id> port_owner_;  // per halfedge leaving a singular vertex
   std::vector<Vertex_passages> passages_;
   std::vector<char> singular_, border_;
+  std::vector<Steps> steps_;
   double total_energy_ = 0;
   std::size_t alive_ = 0, crossings_ = 0;
   std::uint64_t hash_ = 0;
