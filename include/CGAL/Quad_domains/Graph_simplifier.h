@@ -218,8 +218,9 @@ private:
             changed_[layout_.indices()(target(h, layout_.mesh()))] = 1;
           }
     for(Failure& f : failed_)
-      if(f.valid && std::any_of(f.footprint.begin(), f.footprint.end(), [&](std::size_t v) { return changed_[v] != 0; })) {
+      if(f.valid && std::any_of(f.footprint.begin(), f.footprint.end(), [&](std::uint32_t v) { return changed_[v] != 0; })) {
         f.valid = false;
+        kept_footprints_ -= f.footprint.size();
         f.footprint.clear();
         f.footprint.shrink_to_fit();
       }
@@ -233,15 +234,17 @@ private:
     }
     std::vector<Applied> stack;
     const bool closed = try_cycle(opening, stack);
-    std::vector<std::size_t> footprint;
+    std::vector<std::uint32_t> footprint;
     for(Port_enumeration& p : ports_) {
       p.search.record_footprint(nullptr);
       footprint.insert(footprint.end(), p.footprint.begin(), p.footprint.end());
     }
     if(closed) {
       forget_failures_around(stack);
-    } else if(!footprint.empty() && !stats_.budget_exhausted) { // empty: rejected as seen at once
+    } else if(!footprint.empty() && !stats_.budget_exhausted && // empty: rejected as seen at once
+              kept_footprints_ + footprint.size() <= max_kept_footprints) {
       if(failed_.size() <= opening) failed_.resize(opening + 1);
+      kept_footprints_ += footprint.size() - failed_[opening].footprint.size();
       failed_[opening] = Failure{true, std::move(footprint)};
     }
     return closed;
@@ -288,7 +291,12 @@ private:
     const double budget = cycle_start_energy_ - layout_.total_energy(); // minus the cycle's change
     if(worker_ != nullptr) {
       worker_->start([&] { ports_[1].enumerate(open1, open0, budget, settings_.enumeration); });
-      ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
+      try {
+        ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
+      } catch(...) {
+        worker_->wait(); // its job refers to this frame
+        throw;
+      }
       worker_->wait();
     } else {
       ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
@@ -378,18 +386,21 @@ private:
     Path_search<PolygonMesh> search;
     Corridor<PolygonMesh> corridor;
     std::vector<Candidate> found;
-    std::vector<std::size_t> footprint;
+    std::vector<std::uint32_t> footprint;
     bool open_corridor = false;
   };
 
   struct Failure
   {
     bool valid = false;
-    std::vector<std::size_t> footprint; // vertices its searches looked at
+    std::vector<std::uint32_t> footprint; // vertices its searches looked at
   };
 
   Layout& layout_;
   std::vector<Failure> failed_; // per opening separatrix
+  // Footprints kept, in vertices: past the cap (256 MB) a failed opening is simply retried.
+  std::size_t kept_footprints_ = 0;
+  static constexpr std::size_t max_kept_footprints = std::size_t(1) << 26;
   std::vector<char> changed_;
   Port_enumeration ports_[2];
   std::unique_ptr<Worker_thread> worker_;

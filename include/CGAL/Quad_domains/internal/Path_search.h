@@ -145,7 +145,7 @@ public:
 
   /// From now on, appends to `vertices` (once each) the index of every vertex a search looks
   /// at: what its result depends on, besides the energies of the separatrices met there.
-  void record_footprint(std::vector<std::size_t>* vertices)
+  void record_footprint(std::vector<std::uint32_t>* vertices)
   {
     footprint_ = vertices;
     if(++footprint_stamp_ == 0) {
@@ -209,7 +209,7 @@ private:
     const std::size_t i = layout_->indices()(v);
     if(seen_at_[i] != footprint_stamp_) {
       seen_at_[i] = footprint_stamp_;
-      footprint_->push_back(i);
+      footprint_->push_back(std::uint32_t(i));
     }
   }
 
@@ -389,7 +389,7 @@ private:
   const Layout* layout_;
   const PolygonMesh* mesh_;
   const Corridor<PolygonMesh>* corridor_ = nullptr;
-  std::vector<std::size_t>* footprint_ = nullptr;
+  std::vector<std::uint32_t>* footprint_ = nullptr;
   std::vector<unsigned> seen_at_;
   unsigned footprint_stamp_ = 0;
   unsigned labels_per_state_, current_labels_ = 1;

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -44,11 +45,17 @@ public:
     wake_.notify_one();
   }
 
+  /// Waits for the job; an exception it threw is thrown here, in the caller's thread.
   void wait()
   {
     for(int i = 0; i < spins && !done_.load(std::memory_order_acquire); ++i) relax();
     std::unique_lock<std::mutex> lock(mutex_);
     finished_.wait(lock, [this] { return done_.load(std::memory_order_acquire); });
+    if(error_ != nullptr) {
+      std::exception_ptr e = error_;
+      error_ = nullptr;
+      std::rethrow_exception(e);
+    }
   }
 
 private:
@@ -73,7 +80,11 @@ private:
         if(stop_) return;
         pending_.store(false, std::memory_order_relaxed);
       }
-      job_();
+      try {
+        job_();
+      } catch(...) {
+        error_ = std::current_exception(); // read by wait() after done_
+      }
       {
         std::lock_guard<std::mutex> lock(mutex_);
         done_.store(true, std::memory_order_release);
@@ -87,6 +98,7 @@ private:
   std::atomic<bool> pending_{false}, done_{true};
   bool stop_ = false;
   std::function<void()> job_;
+  std::exception_ptr error_;
   std::thread thread_; // last: it starts running in the constructor
 };
 
