@@ -27,7 +27,7 @@ typedef Layout::Id Id;
 struct Comparison
 {
   std::size_t searches = 0, walled = 0, moves = 0, missed = 0, other_energy = 0, extra = 0;
-  std::size_t missed_in_corridor = 0;
+  std::size_t missed_in_corridor = 0, stopped_early = 0, early_missed = 0;
   double reference_seconds = 0, fast_seconds = 0;
   std::size_t beyond_paper = 0; // continuations to a port that is not a node on the walls (allowed)
 };
@@ -71,6 +71,20 @@ public:
 
       }
       for(const auto& x : found) c.extra += wanted.count(x.first) ? 0 : 1;
+      // Stopped early once it has the closing move and the 3 best continuations: the same
+      // closing move, and every continuation that changes the energy less than it guarantees.
+      std::vector<Candidate> early;
+      fast_.search(from, other, budget, early, walled ? &corridor_ : nullptr, 3);
+      const double below = fast_.found_below();
+      c.stopped_early += fast_.complete() ? 0 : 1;
+      std::map<std::pair<halfedge_descriptor, Id>, double> early_found;
+      for(const Candidate& x : early) early_found[{x.to, x.deleted}] = x.energy;
+      for(const Candidate& x : f) {
+        // (The full search also reports closing moves too dear to be valid.)
+        const bool needed = x.deleted == Layout::none ? x.energy < budget : x.energy - layout_.separatrix(x.deleted).energy < below;
+        const auto it = early_found.find({x.to, x.deleted});
+        if(needed && (it == early_found.end() || std::abs(it->second - x.energy) > 1e-9 * (1 + x.energy))) ++c.early_missed;
+      }
       reference.insert(reference.end(), r.begin(), r.end());
     }
     if(depth == 0) return;
@@ -132,7 +146,8 @@ void expect_same_moves(const std::string& name, const Mesh& m)
   const Comparison c = compare_on(m);
   std::cout << name << ": " << c.searches << " searches (" << c.walled << " with a walled corridor), " << c.moves
             << " moves of the reference (" << c.beyond_paper << " continuations beyond the paper's wall nodes), "
-            << c.missed << " missed (" << c.missed_in_corridor << " to a wall node), " << c.other_energy << " with another energy; " << c.reference_seconds << " s vs " << c.fast_seconds << " s\n";
+            << c.missed << " missed (" << c.missed_in_corridor << " to a wall node), " << c.other_energy << " with another energy; " << c.reference_seconds << " s vs " << c.fast_seconds << " s; " << c.stopped_early << " searches stopped early, "
+            << c.early_missed << " moves they should have found\n";
   EXPECT_GT(c.moves, 0u);
   // Every move of the paper's corridors, and every closing move, with the reference's energy;
   // the reference may also reach ports beyond the corridor (DESIGN.md: an allowed superset).
@@ -140,6 +155,7 @@ void expect_same_moves(const std::string& name, const Mesh& m)
   EXPECT_LE(c.missed, c.beyond_paper);
   EXPECT_EQ(c.other_energy, 0u);
   EXPECT_EQ(c.extra, 0u);
+  EXPECT_EQ(c.early_missed, 0u);
 }
 
 TEST(Corridors, SameMovesAsTheMeshSearchOnSharedMeshes)

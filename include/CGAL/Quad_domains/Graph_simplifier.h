@@ -10,6 +10,7 @@
 #include <CGAL/Quad_domains/parameters.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -68,6 +69,7 @@ class Graph_simplifier
   static constexpr Id none = Layout::none;
   // Energies are sums of many edge terms; a change below this is no change (Sec. 3.4: strictly negative).
   static constexpr double energy_tolerance = 1e-7;
+  static constexpr std::size_t first_moves = 3; // continuations the first searches of a step look for
 
 public:
   struct Settings
@@ -289,59 +291,76 @@ private:
     }
     const halfedge_descriptor open0 = stack.back().open[0], open1 = stack.back().open[1];
     const double budget = cycle_start_energy_ - layout_.total_energy(); // minus the cycle's change
-    if(worker_ != nullptr) {
-      worker_->start([&] { ports_[1].enumerate(open1, open0, budget, settings_.enumeration); });
-      try {
-        ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
-      } catch(...) {
-        worker_->wait(); // its job refers to this frame
-        throw;
-      }
-      worker_->wait();
-    } else {
-      ports_[0].enumerate(open0, open1, budget, settings_.enumeration);
-      ports_[1].enumerate(open1, open0, budget, settings_.enumeration);
-    }
-    std::vector<Candidate> candidates;
-    for(Port_enumeration& p : ports_) {
-      candidates.insert(candidates.end(), std::make_move_iterator(p.found.begin()), std::make_move_iterator(p.found.end()));
-      stats_.open_corridors += p.open_corridor ? 1 : 0;
-    }
-    stats_.path_searches += 2;
-
     // Resulting total energy of each move.
     auto result_energy = [&](const Candidate& c) {
       return layout_.total_energy() + c.energy - (c.deleted == none ? 0.0 : layout_.separatrix(c.deleted).energy);
     };
-    std::vector<std::size_t> order(candidates.size());
-    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const bool ca = candidates[a].deleted == none, cb = candidates[b].deleted == none;
-      if(ca != cb) return ca; // closing moves first
-      return result_energy(candidates[a]) < result_energy(candidates[b]);
-    });
-
-    for(std::size_t i : order) {
-      const Candidate& c = candidates[i];
-      if(!(result_energy(c) < cycle_start_energy_ - energy_tolerance)) continue;
-      if(c.deleted != none && !layout_.separatrix(c.deleted).alive) continue;
-      const bool closing = c.deleted == none;
-      Applied a = apply(c, open0, open1);
-      if(seen_no_worse(layout_.total_energy())) {
-        ++stats_.rejected_as_seen;
-        undo(a);
-        continue;
+    // First the best few moves only (a search rarely needs more: most end in a budget hit
+    // deeper down); all of them when the list runs past what those searches guarantee.
+    std::vector<std::array<std::size_t, 3>> tried;
+    for(int pass = 0; pass < 2; ++pass) {
+      const std::size_t wanted = pass == 0 ? first_moves : 0;
+      if(worker_ != nullptr) {
+        worker_->start([&] { ports_[1].enumerate(open1, open0, budget, settings_.enumeration, wanted); });
+        try {
+          ports_[0].enumerate(open0, open1, budget, settings_.enumeration, wanted);
+        } catch(...) {
+          worker_->wait(); // its job refers to this frame
+          throw;
+        }
+        worker_->wait();
+      } else {
+        ports_[0].enumerate(open0, open1, budget, settings_.enumeration, wanted);
+        ports_[1].enumerate(open1, open0, budget, settings_.enumeration, wanted);
       }
-      ++stats_.moves;
-      ++cycle_moves_;
-      remember();
-      stack.push_back(a);
-      if(closing) return true;
-      if(depth_first(stack)) return true;
-      undo(stack.back());
-      stack.pop_back();
-      ++stats_.rollbacks;
-      if(stats_.budget_exhausted || cycle_moves_ >= settings_.moves_per_cycle) return false;
+      std::vector<Candidate> candidates;
+      double below = std::numeric_limits<double>::infinity(); // every continuation changing less was found
+      for(Port_enumeration& p : ports_) {
+        candidates.insert(candidates.end(), std::make_move_iterator(p.found.begin()), std::make_move_iterator(p.found.end()));
+        stats_.open_corridors += p.open_corridor ? 1 : 0;
+        below = (std::min)(below, p.search.found_below());
+      }
+      stats_.path_searches += 2;
+
+      std::vector<std::size_t> order(candidates.size());
+      for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const bool ca = candidates[a].deleted == none, cb = candidates[b].deleted == none;
+        if(ca != cb) return ca; // closing moves first
+        return result_energy(candidates[a]) < result_energy(candidates[b]);
+      });
+
+      bool more = false;
+      for(std::size_t i : order) {
+        const Candidate& c = candidates[i];
+        const std::array<std::size_t, 3> key{layout_.indices()(c.from), layout_.indices()(c.to), std::size_t(c.deleted)};
+        if(std::find(tried.begin(), tried.end(), key) != tried.end()) continue;
+        if(c.deleted != none && !(c.energy - layout_.separatrix(c.deleted).energy < below)) {
+          more = true; // moves the searches may have missed could come first from here on
+          break;
+        }
+        tried.push_back(key);
+        if(!(result_energy(c) < cycle_start_energy_ - energy_tolerance)) continue;
+        if(c.deleted != none && !layout_.separatrix(c.deleted).alive) continue;
+        const bool closing = c.deleted == none;
+        Applied a = apply(c, open0, open1);
+        if(seen_no_worse(layout_.total_energy())) {
+          ++stats_.rejected_as_seen;
+          undo(a);
+          continue;
+        }
+        ++stats_.moves;
+        ++cycle_moves_;
+        remember();
+        stack.push_back(a);
+        if(closing) return true;
+        if(depth_first(stack)) return true;
+        undo(stack.back());
+        stack.pop_back();
+        ++stats_.rollbacks;
+        if(stats_.budget_exhausted || cycle_moves_ >= settings_.moves_per_cycle) return false;
+      }
+      if(!more) return false;
     }
     return false;
   }
@@ -375,12 +394,13 @@ private:
   {
     explicit Port_enumeration(const Layout& layout) : search(layout), corridor(layout) {}
 
-    void enumerate(halfedge_descriptor from, halfedge_descriptor other, double budget, Candidate_enumeration how)
+    void enumerate(halfedge_descriptor from, halfedge_descriptor other, double budget, Candidate_enumeration how,
+                   std::size_t wanted)
     {
       found.clear();
       const bool walled = how == Candidate_enumeration::corridors && corridor.walk(from, other);
       open_corridor = how == Candidate_enumeration::corridors && !walled;
-      search.search(from, other, budget, found, walled ? &corridor : nullptr);
+      search.search(from, other, budget, found, walled ? &corridor : nullptr, wanted);
     }
 
     Path_search<PolygonMesh> search;

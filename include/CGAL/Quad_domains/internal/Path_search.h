@@ -11,12 +11,14 @@
 #define CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
 
 #include <CGAL/Quad_domains/internal/Corridor.h>
+#include <CGAL/Quad_domains/internal/Port_distances.h>
 #include <CGAL/Quad_domains/internal/Separatrix_layout.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -117,7 +119,8 @@ public:
   /// `labels_per_state`: how many times a search state may be settled when the best path to
   /// some target crosses itself badly, so that the next best one is still found (second trap).
   explicit Path_search(const Layout& layout, unsigned labels_per_state = 3)
-    : layout_(&layout), mesh_(&layout.mesh()), labels_per_state_(labels_per_state)
+    : layout_(&layout), mesh_(&layout.mesh()), distances_(layout.mesh(), layout.indices(), layout.energy_model()),
+      labels_per_state_(labels_per_state)
   {}
 
   /// Appends to `out` the best path from open port `from` to each port it can reach: the other
@@ -127,19 +130,35 @@ public:
   /// far, so a move is valid when the cycle stays strictly below its starting energy.
   /// With `corridor` (walked from `from`), only its wall separatrices may be deleted: the fast
   /// enumeration of Sec. 3.5; without, every deletable separatrix is tried (the reference).
+  ///
+  /// With `wanted` > 0 the search may stop once it has every closing move and the `wanted`
+  /// continuations of least change `energy - E(deleted)`, and no continuation it did not find
+  /// could come before them: then `complete()` is false, and every continuation of change
+  /// below `found_below()` was found.
   void search(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out,
-              const Corridor<PolygonMesh>* corridor = nullptr)
+              const Corridor<PolygonMesh>* corridor = nullptr, std::size_t wanted = 0)
   {
     corridor_ = corridor;
+    wanted_ = wanted;
+    best_changes_.clear();
+    found_below_ = std::numeric_limits<double>::infinity();
     // Settling each state once is exact unless a best path was rejected for crossing itself;
     // that is rare, so only then search again with more labels per state.
     const std::size_t size = out.size();
+    // Stopping early needs the closing move found apart, by an A* search aimed at its port.
+    closing_apart_ = wanted_ > 0 && other_open != halfedge_descriptor() && aim_closing(from, other_open, budget, out);
     run(from, other_open, budget, 1, out);
     if(self_rejections_ > 0) {
       out.resize(size);
+      wanted_ = 0;
+      closing_apart_ = false;
+      found_below_ = std::numeric_limits<double>::infinity();
       run(from, other_open, budget, labels_per_state_, out);
     }
   }
+
+  bool complete() const { return found_below_ == std::numeric_limits<double>::infinity(); }
+  double found_below() const { return found_below_; }
 
   std::size_t repeated_searches() const { return repeated_; }
 
@@ -162,13 +181,9 @@ private:
     current_labels_ = labels_per_state;
     if(labels_per_state > 1) ++repeated_;
     self_rejections_ = 0;
-    labels_.clear();
+    clear_states();
     settled_tagged_.clear();
-    for(std::size_t i : touched_) settled_untagged_[i] = 0;
-    touched_.clear();
-    settled_untagged_.resize(6 * layout_->indices().halfedge_bound(), 0);
     found_.clear();
-    queue_.clear(); // keeps its memory from search to search
     double max_tag_energy = 0;
     auto widen = [&](Id s) {
       if(taggable(s)) max_tag_energy = (std::max)(max_tag_energy, layout_->separatrix(s).energy);
@@ -178,17 +193,22 @@ private:
     else
       for(Id s = 0; s < layout_->number_of_separatrices(); ++s) widen(s);
     untagged_bound_ = budget + max_tag_energy;
+    max_tag_energy_ = max_tag_energy;
     budget_ = budget;
     from_ = from;
     other_open_ = other_open;
 
-    if(footprint_ != nullptr) note(source(from, *mesh_));
-    push(Label{layout_->cost_along(from), from, std::uint32_t(-1), none, 0, 0});
+    start_at(from);
     while(!queue_.empty()) {
-      std::pop_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
-      const std::uint32_t top = label_of(queue_.back());
-      queue_.pop_back();
+      const std::uint32_t top = pop_cheapest();
       const Label label = labels_[top];
+      // Every later path costs at least this, so changes at least this minus the largest
+      // energy a move can delete: when the wanted moves all change less, stop.
+      if(wanted_ > 0 && best_changes_.size() == wanted_ && (closing_apart_ || label.cost >= budget_) &&
+         label.cost - max_tag_energy_ >= best_changes_.back()) {
+        found_below_ = label.cost - max_tag_energy_;
+        return;
+      }
       if(current_labels_ == 1 && dominated(label)) continue;
       unsigned char& times = settled(label);
       if(times >= current_labels_) continue;
@@ -202,6 +222,70 @@ private:
       if(layout_->is_on_border(x)) continue; // boundaries: a later stage
       expand(top);
     }
+  }
+
+  // Labels, queue and the untagged table emptied, in time proportional to what was used.
+  void clear_states()
+  {
+    labels_.clear();
+    for(std::size_t i : touched_) settled_untagged_[i] = 0;
+    touched_.clear();
+    settled_untagged_.resize(6 * layout_->indices().halfedge_bound(), 0);
+    queue_.clear(); // keeps its memory from search to search
+  }
+
+  void start_at(halfedge_descriptor from)
+  {
+    if(footprint_ != nullptr) note(source(from, *mesh_));
+    push(Label{layout_->cost_along(from), from, std::uint32_t(-1), none, 0, 0});
+  }
+
+  std::uint32_t pop_cheapest()
+  {
+    std::pop_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
+    const std::uint32_t top = label_of(queue_.back());
+    queue_.pop_back();
+    return top;
+  }
+
+  // The closing move alone: an A* search for the cheapest path to `other_open` that overlaps
+  // no separatrix. Returns false when its best path crossed itself (then the full search decides).
+  bool aim_closing(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out)
+  {
+    from_ = from;
+    other_open_ = other_open;
+    budget_ = untagged_bound_ = budget;
+    to_go_ = distances_.to(source(other_open, *mesh_));
+    aiming_ = true;
+    current_labels_ = 1;
+    clear_states();
+    const halfedge_descriptor end = opposite(other_open, *mesh_);
+    bool decided = true;
+    start_at(from);
+    while(!queue_.empty()) {
+      const std::uint32_t top = pop_cheapest();
+      const Label label = labels_[top];
+      unsigned char& times = settled_untagged_[flat_key(label)];
+      if(times >= 1) continue;
+      times = 1;
+      touched_.push_back(flat_key(label));
+      const vertex_descriptor x = target(label.h, *mesh_);
+      if(footprint_ != nullptr) note(x);
+      if(label.h == end && label.transverse == 0) {
+        std::vector<halfedge_descriptor> path;
+        for(std::uint32_t i = top; i != std::uint32_t(-1); i = labels_[i].parent) path.push_back(labels_[i].h);
+        std::reverse(path.begin(), path.end());
+        if(consistent_with_itself(path, none))
+          out.push_back(Candidate{from, other_open, none, std::move(path), label.cost});
+        else
+          decided = false;
+        break;
+      }
+      if(layout_->is_singular(x) || layout_->is_on_border(x)) continue;
+      expand(top);
+    }
+    aiming_ = false;
+    return decided;
   }
 
   void note(vertex_descriptor v)
@@ -264,6 +348,15 @@ private:
 
   void push(const Label& l)
   {
+    if(aiming_) {
+      if(l.tag != none || settled_untagged_[flat_key(l)] > 0) return;
+      const double priority = l.cost + (to_go_ == nullptr ? 0.0 : double((*to_go_)[layout_->indices()(target(l.h, *mesh_))]));
+      if(!(priority < budget_)) return;
+      labels_.push_back(l);
+      queue_.push_back(entry(priority, std::uint32_t(labels_.size() - 1)));
+      std::push_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
+      return;
+    }
     if(!(l.cost < bound(l.tag))) return;
     if(l.tag == none && settled_untagged_[flat_key(l)] >= current_labels_) return;
     if(current_labels_ == 1 && dominated(l)) return;
@@ -333,7 +426,7 @@ private:
     const halfedge_descriptor port = opposite(l.h, *mesh_);
     Id deleted = none;
     if(l.tag == none) {
-      if(port != other_open_) return;
+      if(port != other_open_ || closing_apart_) return;
     } else {
       if(layout_->port_owner(port) != l.tag) return;
       deleted = l.tag;
@@ -348,6 +441,11 @@ private:
     }
     found_.push_back(port);
     out.push_back(Candidate{from_, port, deleted, std::move(path), l.cost});
+    if(deleted != none && wanted_ > 0) {
+      best_changes_.insert(std::upper_bound(best_changes_.begin(), best_changes_.end(), l.cost - layout_->separatrix(deleted).energy),
+                           l.cost - layout_->separatrix(deleted).energy);
+      if(best_changes_.size() > wanted_) best_changes_.pop_back();
+    }
   }
 
   // The search checks each step against the other separatrices only; here the path is checked
@@ -388,13 +486,19 @@ private:
 
   const Layout* layout_;
   const PolygonMesh* mesh_;
+  Port_distances<PolygonMesh> distances_;
+  bool aiming_ = false, closing_apart_ = false; // in aim_closing(); the closing move found by it
+  const std::vector<float>* to_go_ = nullptr;
   const Corridor<PolygonMesh>* corridor_ = nullptr;
   std::vector<std::uint32_t>* footprint_ = nullptr;
   std::vector<unsigned> seen_at_;
   unsigned footprint_stamp_ = 0;
   unsigned labels_per_state_, current_labels_ = 1;
   std::size_t self_rejections_ = 0, repeated_ = 0;
-  double untagged_bound_ = 0, budget_ = 0;
+  double untagged_bound_ = 0, budget_ = 0, max_tag_energy_ = 0;
+  std::size_t wanted_ = 0;
+  std::vector<double> best_changes_; // the least changes of continuations found, at most wanted_
+  double found_below_ = 0;
   halfedge_descriptor from_, other_open_;
   std::vector<Label> labels_;
   std::vector<unsigned char> settled_untagged_;
