@@ -160,8 +160,6 @@ public:
   bool complete() const { return found_below_ == std::numeric_limits<double>::infinity(); }
   double found_below() const { return found_below_; }
 
-  std::size_t repeated_searches() const { return repeated_; }
-
   /// From now on, appends to `vertices` (once each) the index of every vertex a search looks
   /// at: what its result depends on, besides the energies of the separatrices met there.
   void record_footprint(std::vector<std::uint32_t>* vertices)
@@ -179,7 +177,6 @@ private:
            std::vector<Candidate>& out)
   {
     current_labels_ = labels_per_state;
-    if(labels_per_state > 1) ++repeated_;
     self_rejections_ = 0;
     clear_states();
     settled_tagged_.clear();
@@ -494,7 +491,7 @@ private:
   std::vector<unsigned> seen_at_;
   unsigned footprint_stamp_ = 0;
   unsigned labels_per_state_, current_labels_ = 1;
-  std::size_t self_rejections_ = 0, repeated_ = 0;
+  std::size_t self_rejections_ = 0;
   double untagged_bound_ = 0, budget_ = 0, max_tag_energy_ = 0;
   std::size_t wanted_ = 0;
   std::vector<double> best_changes_; // the least changes of continuations found, at most wanted_
