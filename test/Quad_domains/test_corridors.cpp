@@ -9,10 +9,13 @@
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/internal/Corridor.h>
 #include <CGAL/Quad_domains/internal/Path_search.h>
+#include <CGAL/Quad_domains/internal/Staircase_distances.h>
 #include <CGAL/Quad_domains/read_quad_mesh.h>
 
 #include <chrono>
 #include <map>
+#include <queue>
+#include <tuple>
 #include <utility>
 
 namespace {
@@ -35,7 +38,11 @@ struct Comparison
 class Comparer
 {
 public:
-  Comparer(const Mesh& m, Layout& layout) : mesh_(m), layout_(layout), reference_(layout), fast_(layout), corridor_(layout) {}
+  // The reference searches without the staircase bounds (none fit in 0 entries): it prunes by
+  // energy alone, so it also checks that the bounds drop no move.
+  Comparer(const Mesh& m, Layout& layout)
+    : mesh_(m), layout_(layout), no_bounds_(layout, 0), reference_(layout, &no_bounds_), fast_(layout), corridor_(layout)
+  {}
 
   // Compares both enumerations from the two open ports, then goes `depth` moves deeper along the
   // reference's best continuations.
@@ -116,6 +123,7 @@ public:
 private:
   const Mesh& mesh_;
   Layout& layout_;
+  QD::internal::Staircase_distances<Mesh> no_bounds_;
   Search reference_, fast_;
   QD::internal::Corridor<Mesh> corridor_;
 };
@@ -181,6 +189,101 @@ TEST(Corridors, SameMovesAsTheMeshSearchOnGeneratedMeshes)
   expect_same_moves("twisted cube 16/3", m);
   QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
   expect_same_moves("helical torus", m);
+}
+
+// The bounds the search prunes with, against a plain forward Dijkstra over the staircase steps
+// on the bare mesh: from a sample of ports, the cheapest staircase into every port it reaches
+// costs exactly its first step plus the table's bound at the start, and a port it cannot
+// reach has no finite bound there. Also: each step, walked backwards, leads to its state.
+void expect_exact_staircase_bounds(const std::string& name, const Mesh& m)
+{
+  SCOPED_TRACE(name);
+  const Graph g = QD::extract_separatrix_graph(m);
+  const QD::Separatrix_energy<Mesh> energy(m, g.indices(), 5.0, CGAL::parameters::default_values());
+  const Layout layout(m, g.indices(), energy);
+  QD::internal::Staircase_distances<Mesh> stairs(layout);
+  auto regular = [&](vertex_descriptor v) { return !layout.is_singular(v) && !layout.is_on_border(v); };
+
+  std::size_t steps = 0, inverse_misses = 0;
+  for(halfedge_descriptor h : m.halfedges()) {
+    if(!regular(m.target(h))) continue;
+    for(unsigned t = 0; t < 2; ++t)
+      for(unsigned side = t; side < 3; ++side)
+        QD::internal::for_each_staircase_step(layout, h, t, side, [&](halfedge_descriptor o, bool, unsigned t2, unsigned s2) {
+          ++steps;
+          bool back = false;
+          QD::internal::for_each_staircase_predecessor(layout, o, t2, s2, [&](halfedge_descriptor p, unsigned t1, unsigned s1) {
+            back = back || (p == h && t1 == t && s1 == side);
+          });
+          inverse_misses += back ? 0 : 1;
+        });
+  }
+  EXPECT_GT(steps, 0u);
+  EXPECT_EQ(inverse_misses, 0u);
+
+  std::vector<halfedge_descriptor> ports;
+  for(vertex_descriptor v : m.vertices())
+    if(layout.is_singular(v))
+      for(halfedge_descriptor h : CGAL::halfedges_around_source(v, m)) ports.push_back(h);
+  ASSERT_FALSE(ports.empty());
+  std::size_t checked = 0, wrong = 0, unreachable_wrong = 0;
+  const std::size_t stride = (std::max<std::size_t>)(1, ports.size() / 6);
+  for(std::size_t i = 0; i < ports.size(); i += stride) {
+    const halfedge_descriptor q = ports[i];
+    // Forward, from the port's first step: cheapest cost of each (halfedge, transverse, side).
+    typedef std::tuple<double, std::size_t, unsigned, unsigned> Item;
+    std::map<std::tuple<std::size_t, unsigned, unsigned>, double> best;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    std::map<halfedge_descriptor, double> into; // cheapest arrival by each port
+    queue.emplace(layout.cost_along(q), std::size_t(q), 0u, 0u);
+    while(!queue.empty()) {
+      const auto [cost, hi, t, side] = queue.top();
+      queue.pop();
+      if(!best.emplace(std::make_tuple(hi, t, side), cost).second) continue;
+      const halfedge_descriptor h(static_cast<Mesh::size_type>(hi));
+      if(layout.is_singular(m.target(h))) {
+        if(t == 0 && !into.count(m.opposite(h))) into[m.opposite(h)] = cost;
+        continue;
+      }
+      if(!regular(m.target(h))) continue;
+      QD::internal::for_each_staircase_step(layout, h, t, side, [&](halfedge_descriptor o, bool, unsigned t2, unsigned s2) {
+        queue.emplace(cost + (t2 ? layout.cost_across(o) : layout.cost_along(o)), std::size_t(o), t2, s2);
+      });
+    }
+    const std::size_t start = QD::internal::staircase_state(g.indices()(q), 0, 0);
+    for(halfedge_descriptor p : ports) {
+      const auto* table = stairs.into(p, std::numeric_limits<double>::infinity());
+      ASSERT_NE(table, nullptr);
+      const auto it = into.find(p);
+      if(it == into.end()) {
+        unreachable_wrong += table[start].load() == std::numeric_limits<float>::max() ? 0 : 1;
+        continue;
+      }
+      ++checked;
+      // Sums of steps rounded down to float: exact to float precision, never above.
+      const double bound = layout.cost_along(q) + table[start].load();
+      if(!(bound <= it->second && bound >= it->second * (1 - 1e-4))) ++wrong;
+    }
+  }
+  std::cout << name << ": " << steps << " steps walked back, " << checked << " bounds checked\n";
+  EXPECT_GT(checked, 0u);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(unreachable_wrong, 0u);
+}
+
+TEST(Staircases, BoundsAreTheCheapestBareStaircases)
+{
+  Mesh m;
+  QD::make_twisted_cube(8, 1, m);
+  expect_exact_staircase_bounds("twisted cube 8/1", m);
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
+  expect_exact_staircase_bounds("helical torus", m);
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* file : {"fandisk_quad.off", "fertility_quad.off", "bolt_quad.obj"}) {
+    Mesh s;
+    ASSERT_FALSE(QD::read_quad_mesh(dir + "/" + file, s).has_errors());
+    expect_exact_staircase_bounds(file, s);
+  }
 }
 
 } // namespace

@@ -88,7 +88,8 @@ public:
   };
 
   Graph_simplifier(Layout& layout, const Settings& settings)
-    : layout_(layout), ports_{Port_enumeration(layout), Port_enumeration(layout)}, settings_(settings)
+    : layout_(layout), stairs_(layout), ports_{Port_enumeration(layout, stairs_), Port_enumeration(layout, stairs_)},
+      settings_(settings)
   {
     if(settings_.threads > 1) worker_.reset(new Worker_thread());
   }
@@ -392,7 +393,7 @@ private:
   // One per open port, so that both run at once.
   struct Port_enumeration
   {
-    explicit Port_enumeration(const Layout& layout) : search(layout), corridor(layout) {}
+    Port_enumeration(const Layout& layout, Staircase_distances<PolygonMesh>& stairs) : search(layout, &stairs), corridor(layout) {}
 
     void enumerate(halfedge_descriptor from, halfedge_descriptor other, double budget, Candidate_enumeration how,
                    std::size_t wanted)
@@ -422,6 +423,7 @@ private:
   std::size_t kept_footprints_ = 0;
   static constexpr std::size_t max_kept_footprints = std::size_t(1) << 26;
   std::vector<char> changed_;
+  Staircase_distances<PolygonMesh> stairs_; // shared by the two searches
   Port_enumeration ports_[2];
   std::unique_ptr<Worker_thread> worker_;
   Settings settings_;

@@ -11,14 +11,16 @@
 #define CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
 
 #include <CGAL/Quad_domains/internal/Corridor.h>
-#include <CGAL/Quad_domains/internal/Port_distances.h>
-#include <CGAL/Quad_domains/internal/Separatrix_layout.h>
+#include <CGAL/Quad_domains/internal/Staircase_distances.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -116,11 +118,14 @@ class Path_search
 public:
   typedef Move_candidate<PolygonMesh> Candidate;
 
+  /// `stairs`: the bounds to share with other searches on the same layout (else its own).
   /// `labels_per_state`: how many times a search state may be settled when the best path to
   /// some target crosses itself badly, so that the next best one is still found (second trap).
-  explicit Path_search(const Layout& layout, unsigned labels_per_state = 3)
-    : layout_(&layout), mesh_(&layout.mesh()), distances_(layout.mesh(), layout.indices(), layout.energy_model()),
-      labels_per_state_(labels_per_state)
+  explicit Path_search(const Layout& layout, Staircase_distances<PolygonMesh>* stairs = nullptr,
+                       unsigned labels_per_state = 3)
+    : layout_(&layout), mesh_(&layout.mesh()),
+      own_stairs_(stairs == nullptr ? new Staircase_distances<PolygonMesh>(layout) : nullptr),
+      stairs_(stairs == nullptr ? own_stairs_.get() : stairs), labels_per_state_(labels_per_state)
   {}
 
   /// Appends to `out` the best path from open port `from` to each port it can reach: the other
@@ -134,7 +139,8 @@ public:
   /// With `wanted` > 0 the search may stop once it has every closing move and the `wanted`
   /// continuations of least change `energy - E(deleted)`, and no continuation it did not find
   /// could come before them: then `complete()` is false, and every continuation of change
-  /// below `found_below()` was found.
+  /// below `found_below()` was found. It also drops each path that could only end in moves
+  /// changing more than the `wanted` found so far.
   void search(halfedge_descriptor from, halfedge_descriptor other_open, double budget, std::vector<Candidate>& out,
               const Corridor<PolygonMesh>* corridor = nullptr, std::size_t wanted = 0)
   {
@@ -178,6 +184,10 @@ private:
   {
     current_labels_ = labels_per_state;
     self_rejections_ = 0;
+    if(++tag_stamp_ == 0) {
+      tag_seen_.assign(tag_seen_.size(), 0);
+      tag_stamp_ = 1;
+    }
     clear_states();
     settled_tagged_.clear();
     found_.clear();
@@ -204,12 +214,13 @@ private:
       if(wanted_ > 0 && best_changes_.size() == wanted_ && (closing_apart_ || label.cost >= budget_) &&
          label.cost - max_tag_energy_ >= best_changes_.back()) {
         found_below_ = label.cost - max_tag_energy_;
-        return;
+        break;
       }
       if(current_labels_ == 1 && dominated(label)) continue;
+      if(label.tag != none && outranked(label.cost + still_needed(label), label.tag)) continue;
       unsigned char& times = settled(label);
       if(times >= current_labels_) continue;
-      if(times++ == 0 && label.tag == none) touched_.push_back(flat_key(label));
+      if(times++ == 0 && label.tag == none) touched_.push_back(state_of(label));
       const vertex_descriptor x = target(label.h, *mesh_);
       if(footprint_ != nullptr) note(x);
       if(layout_->is_singular(x)) {
@@ -219,6 +230,8 @@ private:
       if(layout_->is_on_border(x)) continue; // boundaries: a later stage
       expand(top);
     }
+    if(outranked_ && best_changes_.size() == wanted_)
+      found_below_ = (std::min)(found_below_, std::nextafter(best_changes_.back(), std::numeric_limits<double>::infinity()));
   }
 
   // Labels, queue and the untagged table emptied, in time proportional to what was used.
@@ -234,6 +247,7 @@ private:
   void start_at(halfedge_descriptor from)
   {
     if(footprint_ != nullptr) note(source(from, *mesh_));
+    outranked_ = false;
     push(Label{layout_->cost_along(from), from, std::uint32_t(-1), none, 0, 0});
   }
 
@@ -252,7 +266,7 @@ private:
     from_ = from;
     other_open_ = other_open;
     budget_ = untagged_bound_ = budget;
-    to_go_ = distances_.to(source(other_open, *mesh_));
+    to_go_ = stairs_->into(other_open, budget);
     aiming_ = true;
     current_labels_ = 1;
     clear_states();
@@ -262,10 +276,10 @@ private:
     while(!queue_.empty()) {
       const std::uint32_t top = pop_cheapest();
       const Label label = labels_[top];
-      unsigned char& times = settled_untagged_[flat_key(label)];
+      unsigned char& times = settled_untagged_[state_of(label)];
       if(times >= 1) continue;
       times = 1;
-      touched_.push_back(flat_key(label));
+      touched_.push_back(state_of(label));
       const vertex_descriptor x = target(label.h, *mesh_);
       if(footprint_ != nullptr) note(x);
       if(label.h == end && label.transverse == 0) {
@@ -320,19 +334,48 @@ private:
   static std::uint32_t label_of(const Entry& e) { return e.second; }
 #endif
 
-  std::size_t flat_key(const Label& l) const { return 6 * layout_->indices()(l.h) + 3 * l.transverse + l.side; }
+  std::size_t state_of(const Label& l) const { return staircase_state(layout_->indices()(l.h), l.transverse, l.side); }
+
+  // A lower bound on the energy a tagged path still needs: to the nearer port of its tag.
+  double still_needed(const Label& l)
+  {
+    if(tag_seen_.size() <= l.tag) {
+      tag_seen_.resize(l.tag + 1, 0);
+      tag_tables_.resize(l.tag + 1);
+    }
+    std::array<const Bound*, 2>& t = tag_tables_[l.tag];
+    if(tag_seen_[l.tag] != tag_stamp_) {
+      // Exact as far as a valid move can go: beyond, every path is dropped anyway.
+      const double radius = layout_->separatrix(l.tag).energy + budget_;
+      tag_seen_[l.tag] = tag_stamp_;
+      t = {stairs_->into(layout_->first_port(l.tag), radius), stairs_->into(layout_->last_port(l.tag), radius)};
+    }
+    const std::size_t i = state_of(l);
+    return (std::min)(t[0] == nullptr ? 0.f : t[0][i].load(std::memory_order_relaxed),
+                      t[1] == nullptr ? 0.f : t[1][i].load(std::memory_order_relaxed));
+  }
+
+  // Whether a path of tag `tag` that costs at least `least` in the end could only make a
+  // continuation changing more than each of the wanted ones found so far.
+  bool outranked(double least, Id tag)
+  {
+    if(wanted_ == 0 || best_changes_.size() < wanted_ || !(least - layout_->separatrix(tag).energy > best_changes_.back()))
+      return false;
+    outranked_ = true;
+    return true;
+  }
 
   // How many times the state of `l` was settled: a flat table for untagged states (most of
   // them), a hash table for tagged ones.
   unsigned char& settled(const Label& l)
   {
-    if(l.tag == none) return settled_untagged_[flat_key(l)];
-    return settled_tagged_[(std::uint64_t(l.tag) << 35) ^ flat_key(l)];
+    if(l.tag == none) return settled_untagged_[state_of(l)];
+    return settled_tagged_[(std::uint64_t(l.tag) << 35) ^ state_of(l)];
   }
 
   // A tagged label is dominated by an untagged one settled before it (so no more expensive)
   // at the same state: that one can do all this one can, taking the same tag at the same conflict.
-  bool dominated(const Label& l) const { return l.tag != none && settled_untagged_[flat_key(l)] > 0; }
+  bool dominated(const Label& l) const { return l.tag != none && settled_untagged_[state_of(l)] > 0; }
 
   // Whether a path may take `s` as its tag: a live separatrix a move may delete, on the
   // corridor's walls when there is one.
@@ -341,21 +384,23 @@ private:
     return layout_->separatrix(s).alive && !layout_->separatrix(s).frozen && (corridor_ == nullptr || corridor_->on_wall(s));
   }
 
-  double bound(Id tag) const { return tag == none ? untagged_bound_ : layout_->separatrix(tag).energy + budget_; }
-
   void push(const Label& l)
   {
     if(aiming_) {
-      if(l.tag != none || settled_untagged_[flat_key(l)] > 0) return;
-      const double priority = l.cost + (to_go_ == nullptr ? 0.0 : double((*to_go_)[layout_->indices()(target(l.h, *mesh_))]));
+      if(l.tag != none || settled_untagged_[state_of(l)] > 0) return;
+      const double priority = l.cost + (to_go_ == nullptr ? 0.0 : double(to_go_[state_of(l)].load(std::memory_order_relaxed)));
       if(!(priority < budget_)) return;
       labels_.push_back(l);
       queue_.push_back(entry(priority, std::uint32_t(labels_.size() - 1)));
       std::push_heap(queue_.begin(), queue_.end(), std::greater<Entry>());
       return;
     }
-    if(!(l.cost < bound(l.tag))) return;
-    if(l.tag == none && settled_untagged_[flat_key(l)] >= current_labels_) return;
+    if(l.tag == none) {
+      if(!(l.cost < untagged_bound_) || settled_untagged_[state_of(l)] >= current_labels_) return;
+    } else {
+      const double least = l.cost + still_needed(l);
+      if(!(least < layout_->separatrix(l.tag).energy + budget_) || outranked(least, l.tag)) return;
+    }
     if(current_labels_ == 1 && dominated(l)) return;
     labels_.push_back(l);
     queue_.push_back(entry(l.cost, std::uint32_t(labels_.size() - 1)));
@@ -365,21 +410,13 @@ private:
   void expand(std::uint32_t li)
   {
     const Label l = labels_[li];
-    auto go = [&](halfedge_descriptor out, bool straight, bool transverse, unsigned char side) {
+    for_each_staircase_step(*layout_, l.h, l.transverse, l.side, [&](halfedge_descriptor out, bool straight, unsigned transverse, unsigned side) {
       Id tags[2];
       const int n = successor_tags(l.h, out, straight, l.tag, tags);
       if(n == 0) return;
       const double cost = l.cost + (transverse ? layout_->cost_across(out) : layout_->cost_along(out));
-      for(int i = 0; i < n; ++i) push(Label{cost, out, li, tags[i], (unsigned char)(transverse ? 1 : 0), side});
-    };
-    if(l.transverse) {
-      // After an S step, the turn back to the reference direction (the opposite turn).
-      go(l.side == 1 ? layout_->right_turn(l.h) : layout_->left_turn(l.h), false, false, l.side);
-    } else {
-      go(layout_->straight(l.h), true, false, l.side);
-      if(l.side != 2) go(layout_->left_turn(l.h), false, true, 1);
-      if(l.side != 1) go(layout_->right_turn(l.h), false, true, 2);
-    }
+      for(int i = 0; i < n; ++i) push(Label{cost, out, li, tags[i], (unsigned char)transverse, (unsigned char)side});
+    });
   }
 
   // Which tags a step from `in` to `out` at vertex target(in) can carry: 0 when the step
@@ -483,9 +520,15 @@ private:
 
   const Layout* layout_;
   const PolygonMesh* mesh_;
-  Port_distances<PolygonMesh> distances_;
+  std::unique_ptr<Staircase_distances<PolygonMesh>> own_stairs_;
+  Staircase_distances<PolygonMesh>* stairs_;
   bool aiming_ = false, closing_apart_ = false; // in aim_closing(); the closing move found by it
-  const std::vector<float>* to_go_ = nullptr;
+  typedef typename Staircase_distances<PolygonMesh>::Bound Bound;
+  const Bound* to_go_ = nullptr;
+  bool outranked_ = false; // a path was dropped as outranked by the wanted moves found
+  std::vector<std::array<const Bound*, 2>> tag_tables_; // per tag, the bounds to its two ports
+  std::vector<unsigned> tag_seen_;                      // per tag, the run that set them
+  unsigned tag_stamp_ = 0;
   const Corridor<PolygonMesh>* corridor_ = nullptr;
   std::vector<std::uint32_t>* footprint_ = nullptr;
   std::vector<unsigned> seen_at_;
