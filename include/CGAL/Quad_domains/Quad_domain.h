@@ -1,0 +1,206 @@
+// The abstract domain of Sec. 4.1: one rectangle per patch of the simplified graph, each side
+// one arc of the graph, glued to exactly one side of one rectangle by a rotation by a multiple
+// of 90 degrees plus a translation; corners meet at the graph's nodes.
+#ifndef CGAL_QUAD_DOMAINS_QUAD_DOMAIN_H
+#define CGAL_QUAD_DOMAINS_QUAD_DOMAIN_H
+
+#include <CGAL/Quad_domains/Separatrix_graph.h>
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+
+/// \ingroup PkgQuadDomainsRef
+/// One side of a rectangle of a `Quad_domain`. Sides are numbered counter-clockwise: 0 from
+/// corner (0, 0) to (w, 0), 1 from (w, 0) to (w, h), 2 from (w, h) to (0, h), 3 from (0, h) to (0, 0).
+struct Domain_side
+{
+  std::size_t rectangle = 0;
+  unsigned side = 0;
+  bool operator==(const Domain_side& o) const { return rectangle == o.rectangle && side == o.side; }
+  bool operator!=(const Domain_side& o) const { return !(*this == o); }
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// A point of the domain: a rectangle and coordinates `u` in [0, width], `v` in [0, height].
+struct Domain_point
+{
+  std::size_t rectangle = 0;
+  double u = 0, v = 0;
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// The abstract domain D of Sec. 4.1: rectangles glued side to side. Built from a separatrix
+/// graph whose patches are all rectangles (`make_quad_domain()`); the integer sizes come later
+/// (`size_quad_domain()`, Sec. 4.6).
+class Quad_domain
+{
+public:
+  static constexpr std::size_t none = std::size_t(-1);
+
+  struct Rectangle
+  {
+    std::size_t patch = none;            ///< the patch of the graph
+    std::array<std::size_t, 4> darts{};  ///< the graph's dart along each side, counter-clockwise
+    std::array<std::size_t, 4> corners{}; ///< the graph node at corner k: (0,0), (w,0), (w,h), (0,h)
+    std::array<Domain_side, 4> glued{};  ///< the side that each side is glued to
+    std::array<std::size_t, 2> size{{0, 0}}; ///< integer width and height, 0 until sized
+  };
+
+  std::size_t number_of_rectangles() const { return rectangles_.size(); }
+  const Rectangle& rectangle(std::size_t r) const { return rectangles_[r]; }
+  /// The rectangle of a patch of the graph.
+  std::size_t rectangle_of_patch(std::size_t patch) const { return rectangle_of_patch_[patch]; }
+  /// The side that lies along a dart of the graph (the rectangle on the dart's left).
+  Domain_side side_of_dart(std::size_t dart) const { return side_of_dart_[dart]; }
+  Domain_side glued(Domain_side s) const { return rectangles_[s.rectangle].glued[s.side]; }
+  std::size_t number_of_nodes() const { return node_valence_.size(); }
+  /// How many rectangle corners meet at a node of the graph.
+  std::size_t node_valence(std::size_t node) const { return node_valence_[node]; }
+
+  /// Sides that must have equal lengths, opposite sides of a rectangle and glued sides, form
+  /// classes (Sec. 4.6); one size per class.
+  std::size_t number_of_side_classes() const { return number_of_classes_; }
+  std::size_t side_class(Domain_side s) const { return side_class_[4 * s.rectangle + s.side]; }
+
+  /// Sets the sizes from one integer (at least 1) per side class.
+  void set_sizes(const std::vector<std::size_t>& per_class)
+  {
+    CGAL_precondition(per_class.size() == number_of_classes_);
+    for(std::size_t r = 0; r < rectangles_.size(); ++r)
+      for(unsigned k = 0; k < 2; ++k) {
+        CGAL_precondition(per_class[side_class({r, k})] >= 1);
+        rectangles_[r].size[k] = per_class[side_class({r, k})];
+      }
+  }
+
+  /// Corner `k` of rectangle `r` in its own coordinates.
+  std::array<double, 2> corner_point(std::size_t r, unsigned k) const
+  {
+    const double w = double(rectangles_[r].size[0]), h = double(rectangles_[r].size[1]);
+    switch(k % 4) {
+    case 0: return {0, 0};
+    case 1: return {w, 0};
+    case 2: return {w, h};
+    default: return {0, h};
+    }
+  }
+
+  /// The gluing across side `s` (Sec. 4.1): maps coordinates of rectangle `s.rectangle` to
+  /// those of the rectangle glued there, so that the shared side lines up (the rectangle itself
+  /// lands outside the other one, across the side). A rotation by `quarter_turns(s)` quarter
+  /// turns plus a translation.
+  std::array<double, 2> across(Domain_side s, double u, double v) const
+  {
+    const Domain_side g = glued(s);
+    const std::array<double, 2> from = corner_point(s.rectangle, s.side), to = corner_point(g.rectangle, g.side + 1);
+    const std::array<double, 2> d = rotate(quarter_turns(s), u - from[0], v - from[1]);
+    return {to[0] + d[0], to[1] + d[1]};
+  }
+
+  /// Side `s` runs along direction `s.side` (quarter turns from +u); the glued side runs the
+  /// other way along the shared arc.
+  unsigned quarter_turns(Domain_side s) const { return (glued(s).side + 6 - s.side) % 4; }
+
+  static std::array<double, 2> rotate(unsigned quarter_turns, double x, double y)
+  {
+    switch(quarter_turns % 4) {
+    case 0: return {x, y};
+    case 1: return {-y, x};
+    case 2: return {-x, -y};
+    default: return {y, -x};
+    }
+  }
+
+private:
+  template <class PolygonMesh>
+  friend Quad_domain make_quad_domain(const Separatrix_graph<PolygonMesh>& graph);
+
+  std::vector<Rectangle> rectangles_;
+  std::vector<std::size_t> rectangle_of_patch_;
+  std::vector<Domain_side> side_of_dart_;
+  std::vector<std::size_t> node_valence_;
+  std::vector<std::size_t> side_class_; // per 4 * rectangle + side
+  std::size_t number_of_classes_ = 0;
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// The domain of a separatrix graph whose patches are all rectangles (Sec. 4.1). Throws
+/// `std::invalid_argument` naming a patch that is not one (or an arc on the boundary: domains of
+/// meshes with boundary are not built yet).
+template <class PolygonMesh>
+Quad_domain make_quad_domain(const Separatrix_graph<PolygonMesh>& graph)
+{
+  Quad_domain d;
+  const std::size_t none = Quad_domain::none;
+  d.rectangle_of_patch_.assign(graph.number_of_patches(), none);
+  d.side_of_dart_.assign(graph.number_of_darts(), Domain_side{none, 0});
+  for(std::size_t p = 0; p < graph.number_of_patches(); ++p) {
+    const auto& patch = graph.patch(p);
+    if(!patch.is_rectangle() || patch.boundary.front().size() != 4) {
+      std::ostringstream m;
+      m << "patch " << p << " of the separatrix graph is not a rectangle (" << patch.corners << " corners, "
+        << patch.boundary.size() << " boundary loops, " << patch.singular_inside << " singular vertices inside)";
+      throw std::invalid_argument(m.str());
+    }
+    // Side 0 along the patch's smallest dart, so that the domain depends on the graph alone.
+    const std::vector<std::size_t>& loop = patch.boundary.front();
+    const std::size_t first = std::size_t(std::min_element(loop.begin(), loop.end()) - loop.begin());
+    Quad_domain::Rectangle r;
+    r.patch = p;
+    for(unsigned k = 0; k < 4; ++k) {
+      r.darts[k] = loop[(first + k) % 4];
+      r.corners[k] = graph.dart_origin(r.darts[k]);
+      d.side_of_dart_[r.darts[k]] = Domain_side{d.rectangles_.size(), k};
+    }
+    d.rectangle_of_patch_[p] = d.rectangles_.size();
+    d.rectangles_.push_back(r);
+  }
+  for(Quad_domain::Rectangle& r : d.rectangles_)
+    for(unsigned k = 0; k < 4; ++k) {
+      const Domain_side g = d.side_of_dart_[Separatrix_graph<PolygonMesh>::opposite_dart(r.darts[k])];
+      if(g.rectangle == none) {
+        std::ostringstream m;
+        m << "arc " << r.darts[k] / 2 << " of the separatrix graph has a patch on one side only (a boundary)";
+        throw std::invalid_argument(m.str());
+      }
+      r.glued[k] = g;
+    }
+  d.node_valence_.assign(graph.number_of_nodes(), 0);
+  for(const Quad_domain::Rectangle& r : d.rectangles_)
+    for(std::size_t n : r.corners) ++d.node_valence_[n];
+
+  // Side classes: union-find over the 4 sides of every rectangle.
+  std::vector<std::size_t> parent(4 * d.rectangles_.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&parent](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto join = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
+  for(std::size_t r = 0; r < d.rectangles_.size(); ++r)
+    for(unsigned k = 0; k < 4; ++k) {
+      if(k < 2) join(4 * r + k, 4 * r + k + 2);
+      const Domain_side g = d.rectangles_[r].glued[k];
+      join(4 * r + k, 4 * g.rectangle + g.side);
+    }
+  std::vector<std::size_t> class_of_root(parent.size(), none);
+  d.side_class_.resize(parent.size());
+  for(std::size_t i = 0; i < parent.size(); ++i) {
+    std::size_t& c = class_of_root[find(i)];
+    if(c == none) c = d.number_of_classes_++;
+    d.side_class_[i] = c;
+  }
+  return d;
+}
+
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,121 @@
+// Integer sizes of the domain's rectangles (Sec. 4.6): one length per class of sides that must
+// be equal, by least squares against measured lengths, then scaled by w and rounded to integers
+// of at least 1, w chosen in an interval to make the rounding error least.
+#ifndef CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
+#define CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
+
+#include <CGAL/Quad_domains/Quad_domain.h>
+#include <CGAL/Quad_domains/parameters.h>
+
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+
+/// \ingroup PkgQuadDomainsRef
+/// What sizing chose (Sec. 4.6).
+struct Domain_sizing
+{
+  double scale = 0;                 ///< w: integer size = round(w * length)
+  double rounding_error = 0;        ///< mean over sides of ((size - w * length) / (w * length))^2
+  std::vector<double> class_lengths; ///< least-squares length of each side class
+  std::vector<std::size_t> class_sizes; ///< the integer size of each side class
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// Sizes of the side classes of `domain` from a measured length per rectangle side
+/// (`side_lengths[4 * rectangle + side]`): each class gets the least-squares fit, the mean of
+/// its sides; the sizes are round(w * length), at least 1, with w among `samples` evenly
+/// spaced values of [w_min, w_max] giving the least mean squared relative rounding error (the
+/// smallest such w on ties). Sets the sizes of `domain`.
+inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<double>& side_lengths, double w_min,
+                                      double w_max, std::size_t samples = 1001)
+{
+  if(!(w_min > 0) || !(w_max >= w_min) || !std::isfinite(w_max))
+    throw std::invalid_argument("the interval of scales must satisfy 0 < w_min <= w_max < infinity");
+  CGAL_precondition(side_lengths.size() == 4 * domain.number_of_rectangles());
+  const std::size_t n = domain.number_of_side_classes();
+  Domain_sizing s;
+  s.class_lengths.assign(n, 0);
+  std::vector<double> members(n, 0);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) {
+      const std::size_t c = domain.side_class({r, k});
+      s.class_lengths[c] += side_lengths[4 * r + k];
+      members[c] += 1;
+    }
+  for(std::size_t c = 0; c < n; ++c) s.class_lengths[c] /= members[c];
+
+  auto size_at = [&](double w, std::size_t c) {
+    return (std::max)(std::size_t(1), std::size_t(std::llround(w * s.class_lengths[c])));
+  };
+  auto error_at = [&](double w) {
+    double e = 0, sides = 0;
+    for(std::size_t c = 0; c < n; ++c) {
+      const double exact = w * s.class_lengths[c];
+      if(!(exact > 0)) continue; // a side of zero length: any size is as wrong
+      const double rel = (double(size_at(w, c)) - exact) / exact;
+      e += members[c] * rel * rel;
+      sides += members[c];
+    }
+    return sides > 0 ? e / sides : 0.0;
+  };
+  s.scale = w_min;
+  s.rounding_error = std::numeric_limits<double>::infinity();
+  const std::size_t steps = (std::max)(std::size_t(1), samples - 1);
+  for(std::size_t i = 0; i <= steps; ++i) {
+    const double w = w_min + (w_max - w_min) * double(i) / double(steps);
+    const double e = error_at(w);
+    if(e < s.rounding_error) {
+      s.rounding_error = e;
+      s.scale = w;
+    }
+  }
+  s.class_sizes.resize(n);
+  for(std::size_t c = 0; c < n; ++c) s.class_sizes[c] = size_at(s.scale, c);
+  domain.set_sizes(s.class_sizes);
+  return s;
+}
+
+/// \ingroup PkgQuadDomainsRef
+/// The length of each rectangle side of `domain` on the surface: the length of its arc in the
+/// mesh of `graph` (`side_lengths[4 * rectangle + side]`), with the points of
+/// `vertex_point_map` (default: the mesh's points).
+template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separatrix_graph<PolygonMesh>& graph,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const PolygonMesh& mesh = graph.mesh();
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, mesh));
+  std::vector<double> lengths(4 * domain.number_of_rectangles(), 0);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k)
+      for(auto h : graph.arc(domain.rectangle(r).darts[k] / 2).halfedges)
+        lengths[4 * r + k] +=
+            std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, mesh)), get(vpm, target(h, mesh)))));
+  return lengths;
+}
+
+/// \ingroup PkgQuadDomainsRef
+/// The interval of scales w for a target edge length `L` of the remesh: [1 / (1.25 L), 1.25 / L].
+inline std::pair<double, double> scale_interval_for_edge_length(double L)
+{
+  if(!(L > 0) || !std::isfinite(L)) throw std::invalid_argument("the target edge length must be positive and finite");
+  return {1.0 / (1.25 * L), 1.25 / L};
+}
+
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif
