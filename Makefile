@@ -31,10 +31,12 @@ test: test-release test-debug
 bench: build-release
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_extraction
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification
+	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline
 
-# The results table of the documentation, measured again on this machine.
+# The results tables of the documentation, measured again on this machine.
 results: build-release
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification > doc/Quad_domains/simplification_results.txt
+	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline > doc/Quad_domains/pipeline_results.txt
 
 clean:
 	rm -rf build out

@@ -81,12 +81,19 @@ const std::map<std::string, std::string> command_help = {
      "  -o FILE.obj   output file (required)\n"},
     {"simplify",
      "usage: quad_domains simplify INPUT -o DIR [OPTIONS]\n"
-     "  Extracts the separatrix graph of the quad mesh INPUT and simplifies it by cycles of moves\n"
-     "  (Tarini et al. 2011, Sec. 3). Writes into DIR:\n"
-     "    summary.json              counts, energy and drift before and after, search statistics, seconds\n"
+     "  Extracts the separatrix graph of the quad mesh INPUT, simplifies it by cycles of moves\n"
+     "  (Tarini et al. 2011, Sec. 3), builds the domain of integer rectangles, parametrizes the mesh\n"
+     "  over it and remeshes it (Sec. 4). Writes into DIR:\n"
+     "    summary.json              counts, energy and drift before and after, search statistics,\n"
+     "                              remesh quality, seconds per stage\n"
      "    separatrices_before.obj   the input's vertices, then one 'l' line per separatrix (port to port)\n"
      "    separatrices_after.obj    the same for the simplified graph\n"
      "    patches.ply               the input mesh with a per-face patch id and colour\n"
+     "    domain.json               the rectangles, their integer sizes and the gluing of their sides\n"
+     "    parametrization.csv       per input vertex (0-based): rectangle, u, v\n"
+     "    remesh.obj                the quad remesh\n"
+     "  The last three need every patch of the simplified graph to be a rectangle.\n"
+     "  --edge-length L        target edge length of the remesh (default: the input's mean edge length)\n"
      "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
      "  --features MODE       none, freeze (never delete separatrices on creases) or snap (default none)\n"
      "  --crease-angle DEG    creases are edges with a dihedral angle above DEG (default 30 with\n"
@@ -452,6 +459,7 @@ struct Simplify_options
   double time_limit = std::numeric_limits<double>::infinity();
   QD::Opening_scan opening_scan = QD::Opening_scan::restart;
   unsigned threads = std::thread::hardware_concurrency() > 1 ? 2 : 1;
+  double edge_length = 0; // 0: the input's mean
   bool quiet = false;
 };
 
@@ -476,6 +484,8 @@ Simplify_options simplify_options(const Arguments& args)
   const std::size_t threads = args.count("--threads", o.threads);
   if(threads < 1 || threads > 2) throw Bad_usage("--threads takes 1 or 2");
   o.threads = unsigned(threads);
+  o.edge_length = real_option(args, "--edge-length", 0);
+  if(!args.value("--edge-length").empty() && !(o.edge_length > 0)) throw Bad_usage("--edge-length must be positive");
   o.quiet = args.flag("--quiet");
   return o;
 }
@@ -515,6 +525,73 @@ void write_patches_ply(const fs::path& target, const Mesh& mesh, const Graph& g)
   });
 }
 
+std::string json_escape(const std::string& text)
+{
+  std::string out;
+  for(char c : text) {
+    if(c == '"' || c == '\\') out += '\\';
+    if(static_cast<unsigned char>(c) < 0x20) c = ' ';
+    out += c;
+  }
+  return out;
+}
+
+std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
+{
+  if(!r.has_domain) return "{\"built\": false, \"why_not\": \"" + json_escape(r.domain_error) + "\"}";
+  std::ostringstream os;
+  os << std::setprecision(10) << "{\"built\": true, \"rectangles\": " << r.domain.number_of_rectangles()
+     << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
+     << ", \"rounding_error\": " << r.sizing.rounding_error << "}";
+  return os.str();
+}
+
+std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
+{
+  if(!r.has_domain) return "null";
+  const QD::Quad_mesh_quality& q = r.remesh_quality;
+  std::ostringstream os;
+  os << std::setprecision(10) << "{\"vertices\": " << q.vertices << ", \"faces\": " << q.faces
+     << ", \"irregular_vertices\": " << q.irregular_vertices << ", \"angle_deviation_deg\": " << q.angle_deviation_deg
+     << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads << "}";
+  return os.str();
+}
+
+// The rectangles with their integer sizes, corner nodes and the gluing of their sides: side k
+// of rectangle r is glued to side "side" of rectangle "rectangle", turned by "quarter_turns".
+std::string domain_json(const QD::Quad_domain_result<Mesh>& r)
+{
+  const QD::Quad_domain& d = r.domain;
+  std::ostringstream os;
+  os << "{\n  \"sides\": \"0: (0,0)-(w,0), 1: (w,0)-(w,h), 2: (w,h)-(0,h), 3: (0,h)-(0,0)\",\n  \"rectangles\": [\n";
+  for(std::size_t i = 0; i < d.number_of_rectangles(); ++i) {
+    const QD::Quad_domain::Rectangle& rect = d.rectangle(i);
+    os << "    {\"id\": " << i << ", \"patch\": " << rect.patch << ", \"width\": " << rect.size[0]
+       << ", \"height\": " << rect.size[1] << ", \"corner_vertices\": [";
+    for(unsigned k = 0; k < 4; ++k)
+      os << (k ? ", " : "") << r.simplified_graph.indices()(r.simplified_graph.node(rect.corners[k]).vertex);
+    os << "], \"glued\": [";
+    for(unsigned k = 0; k < 4; ++k)
+      os << (k ? ", " : "") << "{\"rectangle\": " << rect.glued[k].rectangle << ", \"side\": " << rect.glued[k].side
+         << ", \"quarter_turns\": " << d.quarter_turns({i, k}) << "}";
+    os << "]}" << (i + 1 < d.number_of_rectangles() ? "," : "") << "\n";
+  }
+  os << "  ]\n}\n";
+  return os.str();
+}
+
+std::string parametrization_csv(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r)
+{
+  std::ostringstream os;
+  os << std::setprecision(17) << "vertex,rectangle,u,v\n";
+  std::size_t i = 0;
+  for(Mesh::Vertex_index v : mesh.vertices()) {
+    const QD::Domain_point& p = r.parametrization.vertex_points[r.simplified_graph.indices()(v)];
+    os << i++ << ',' << p.rectangle << ',' << p.u << ',' << p.v << '\n';
+  }
+  return os.str();
+}
+
 // Runs extraction and simplification on `mesh` and writes the outputs of `simplify` into `dir`
 // (only once everything is computed, so a failure leaves nothing half-written).
 // The graphs of the result refer to `mesh`, which gets an "e:crease" property.
@@ -546,6 +623,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .time_limit(o.time_limit)
                       .opening_scan(o.opening_scan)
                       .number_of_threads(o.threads)
+                      .target_edge_length(o.edge_length)
                       .progress(std::function<void(const QD::Cycle_report&)>(progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
   const double total = seconds_since(t0) + read_seconds;
@@ -577,13 +655,22 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
      << "  \"rejected_as_seen\": " << st.rejected_as_seen << ",\n"
      << "  \"cycle_budget_hits\": " << st.cycle_budget_hits << ",\n"
      << "  \"budget_exhausted\": " << (st.budget_exhausted ? "true" : "false") << ",\n"
+     << "  \"domain\": " << domain_summary_json(r) << ",\n"
+     << "  \"remesh\": " << remesh_json(r) << ",\n"
      << "  \"seconds\": {\"read\": " << read_seconds << ", \"extraction\": " << r.extraction_seconds
-     << ", \"simplification\": " << r.simplification_seconds << ", \"total\": " << total << "}\n"
+     << ", \"simplification\": " << r.simplification_seconds << ", \"domain\": " << r.domain_seconds
+     << ", \"parametrization\": " << r.parametrization_seconds << ", \"remesh\": " << r.remesh_seconds
+     << ", \"total\": " << total << "}\n"
      << "}\n";
   // "seconds" makes runs differ; everything else is byte-identical for the same input.
   write_graph_obj(dir / "separatrices_before.obj", r.initial_graph);
   write_graph_obj(dir / "separatrices_after.obj", r.simplified_graph);
   write_patches_ply(dir / "patches.ply", mesh, r.simplified_graph);
+  if(r.has_domain) {
+    write_text(dir / "domain.json", domain_json(r));
+    write_text(dir / "parametrization.csv", parametrization_csv(mesh, r));
+    write_mesh(dir / "remesh.obj", r.remesh);
+  }
   write_text(dir / "summary.json", js.str());
   return r;
 }
@@ -613,6 +700,21 @@ std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
   return os.str();
 }
 
+std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
+{
+  std::ostringstream os;
+  if(!r.has_domain) {
+    os << "  no domain: " << r.domain_error << '\n';
+    return os.str();
+  }
+  const QD::Quad_mesh_quality& q = r.remesh_quality;
+  os << "  domain: " << r.domain.number_of_rectangles() << " rectangles; remesh: " << q.faces << " quads, "
+     << q.irregular_vertices << " irregular vertices, " << std::fixed << std::setprecision(2) << q.angle_deviation_deg
+     << " deg from right angles, edge ratio " << std::setprecision(3) << q.edge_ratio << ", " << q.folded_quads
+     << " folded; " << std::setprecision(2) << r.domain_seconds + r.parametrization_seconds + r.remesh_seconds << " s\n";
+  return os.str();
+}
+
 int run_simplify(const Arguments& args)
 {
   const std::string& input = single_input(args, "simplify");
@@ -621,8 +723,9 @@ int run_simplify(const Arguments& args)
   const auto t0 = std::chrono::steady_clock::now();
   Mesh mesh = read_input(input);
   const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, seconds_since(t0));
-  std::cout << input << ":\n" << before_after_table(r) << "wrote " << dir.string() << "/{summary.json, "
-            << "separatrices_before.obj, separatrices_after.obj, patches.ply}\n";
+  std::cout << input << ":\n" << before_after_table(r) << remesh_table(r) << "wrote " << dir.string() << "/{summary.json, "
+            << "separatrices_before.obj, separatrices_after.obj, patches.ply"
+            << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << "}\n";
   return 0;
 }
 
@@ -637,8 +740,9 @@ int run_demo(const Arguments& args)
   write_mesh(dir / "twisted_cube.off", mesh);
   std::cout << "Twisted cube, N = 8, K = 1 (the upper half turned by one grid step, as in the paper's Fig. 4),\n"
             << "8 singularities of valence 3; its separatrix graph simplified (k = 5):\n"
-            << before_after_table(r) << "wrote " << dir.string()
-            << "/{twisted_cube.off, summary.json, separatrices_before.obj, separatrices_after.obj, patches.ply}\n";
+            << before_after_table(r) << remesh_table(r) << "wrote " << dir.string()
+            << "/{twisted_cube.off, summary.json, separatrices_before.obj, separatrices_after.obj, patches.ply"
+            << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << "}\n";
   return 0;
 }
 
@@ -662,7 +766,7 @@ int dispatch(int argc, char** argv)
   if(command == "simplify")
     return run_simplify(Arguments(argc, argv, 2,
                                   {"-o", "--k", "--features", "--crease-angle", "--moves-per-cycle", "--max-moves",
-                                   "--time-limit", "--opening-scan", "--threads"},
+                                   "--time-limit", "--opening-scan", "--threads", "--edge-length"},
                                   {"--quiet"}));
   if(command == "generate")
     return run_generate(

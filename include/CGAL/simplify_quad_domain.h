@@ -1,14 +1,24 @@
 // The entry point of the Quad_domains package: the pipeline of Tarini et al. (2011) on a quad
-// mesh. Stages available so far: extraction of the separatrix graph (Sec. 3.8) and its
-// simplification (Sec. 3.2-3.7).
+// mesh: extraction of the separatrix graph (Sec. 3.8), its simplification (Sec. 3.2-3.7), the
+// abstract domain and its sizing (Sec. 4.1, 4.6), the parametrization (Sec. 4.3) and the remesh.
 #ifndef CGAL_SIMPLIFY_QUAD_DOMAIN_H
 #define CGAL_SIMPLIFY_QUAD_DOMAIN_H
 
+#include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/extract_separatrix_graph.h>
+#include <CGAL/Quad_domains/measure_quad_mesh.h>
 #include <CGAL/Quad_domains/parameters.h>
+#include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
+#include <CGAL/Quad_domains/remesh_quad_domain.h>
 #include <CGAL/Quad_domains/simplify_separatrix_graph.h>
+#include <CGAL/Quad_domains/size_quad_domain.h>
+#include <CGAL/Quad_domains/smooth_quad_domain_parametrization.h>
+
+#include <CGAL/Surface_mesh.h>
 
 #include <chrono>
+#include <string>
+#include <utility>
 
 namespace CGAL {
 namespace Quad_domains {
@@ -47,21 +57,59 @@ Graph_counts count_graph(const Separatrix_graph<PolygonMesh>& graph,
 template <class PolygonMesh>
 struct Quad_domain_result
 {
+  typedef typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type Point_3;
+
+  Quad_domain_result(Separatrix_graph<PolygonMesh> initial, Separatrix_graph<PolygonMesh> simplified,
+                     const Simplification_statistics& statistics)
+    : initial_graph(std::move(initial)), simplified_graph(std::move(simplified)), simplification(statistics)
+  {}
+
   Separatrix_graph<PolygonMesh> initial_graph;    ///< the separatrices of the input (Sec. 3.8)
   Separatrix_graph<PolygonMesh> simplified_graph; ///< after simplification (Sec. 3.3-3.7)
   Graph_counts before, after;
   Simplification_statistics simplification;
   double extraction_seconds = 0;
   double simplification_seconds = 0;
+
+  /// Whether the later stages ran: they need every patch of the simplified graph to be a
+  /// rectangle; otherwise `domain_error` says why not.
+  bool has_domain = false;
+  std::string domain_error;
+  Quad_domain domain;                          ///< Sec. 4.1, sized (Sec. 4.6)
+  Domain_sizing sizing;
+  Quad_domain_parametrization parametrization; ///< Sec. 4.3, smoothed (Sec. 4.4)
+  Smoothing_statistics smoothing;
+  CGAL::Surface_mesh<Point_3> remesh;          ///< with the face property "f:rectangle"
+  Quad_mesh_quality remesh_quality;
+  double domain_seconds = 0;
+  double parametrization_seconds = 0;
+  double remesh_seconds = 0;
 };
 
 } // namespace Quad_domains
 
 /// \ingroup PkgQuadDomainsRef
-/// Runs the pipeline of the paper on the quad mesh `mesh`: extracts its graph of separatrices
-/// and simplifies it. The named parameters are those of
-/// `Quad_domains::extract_separatrix_graph()` and `Quad_domains::simplify_separatrix_graph()`
-/// (start the chain in `CGAL::Quad_domains::parameters`).
+/// Runs the pipeline of the paper on the quad mesh `mesh`: extracts its graph of separatrices,
+/// simplifies it, builds and sizes the abstract domain, parametrizes the mesh over it and
+/// remeshes it. The named parameters are those of `Quad_domains::extract_separatrix_graph()`
+/// and `Quad_domains::simplify_separatrix_graph()` (start the chain in
+/// `CGAL::Quad_domains::parameters`), and:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{target_edge_length}
+///     \cgalParamDescription{the edge length the remesh aims at: the scale interval is
+///       `scale_interval_for_edge_length()` of it}
+///     \cgalParamType{double}
+///     \cgalParamDefault{the mean edge length of `mesh`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{scale_interval}
+///     \cgalParamDescription{the interval of scales w of the sizing (Sec. 4.6); overrides `target_edge_length`}
+///     \cgalParamType{`std::pair<double, double>`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_domain_point_map}
+///     \cgalParamDescription{a property map filled with the domain point of each vertex of `mesh`}
+///     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key and `Domain_point` as value}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const PolygonMesh& mesh,
                                                                    const NamedParameters& np = CGAL::parameters::default_values())
@@ -74,11 +122,54 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   Quad_domains::Separatrix_graph<PolygonMesh> simplified = Quad_domains::extract_separatrix_graph(mesh, np);
   Quad_domains::Simplification_statistics stats = Quad_domains::simplify_separatrix_graph(simplified, np);
   const auto t2 = Clock::now();
-  Quad_domains::Quad_domain_result<PolygonMesh> r{std::move(initial), std::move(simplified), {}, {}, stats, 0, 0};
+  Quad_domains::Quad_domain_result<PolygonMesh> r(std::move(initial), std::move(simplified), stats);
   r.before = Quad_domains::count_graph(r.initial_graph, np);
   r.after = Quad_domains::count_graph(r.simplified_graph, np);
   r.extraction_seconds = std::chrono::duration<double>(t1 - t0).count();
   r.simplification_seconds = std::chrono::duration<double>(t2 - t1).count();
+
+  // Sec. 4: only a graph of rectangles has a domain.
+  try {
+    r.domain = Quad_domains::make_quad_domain(r.simplified_graph);
+  } catch(const std::invalid_argument& e) {
+    r.domain_error = e.what();
+    return r;
+  }
+  r.has_domain = true;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  std::pair<double, double> interval;
+  if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::scale_interval_t>::value) {
+    interval = get_parameter(np, Quad_domains::internal_np::scale_interval);
+  } else {
+    double length = choose_parameter(get_parameter(np, Quad_domains::internal_np::target_edge_length), 0.0);
+    if(!(length > 0)) {
+      const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                        get_const_property_map(CGAL::vertex_point, mesh));
+      double total = 0;
+      for(auto e : edges(mesh))
+        total += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(e, mesh)), get(vpm, target(e, mesh)))));
+      length = num_edges(mesh) > 0 && total > 0 ? total / double(num_edges(mesh)) : 1.0;
+    }
+    interval = Quad_domains::scale_interval_for_edge_length(length);
+  }
+  r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
+                                            interval.first, interval.second);
+  const auto t3 = Clock::now();
+  r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
+  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {
+    const auto map = get_parameter(np, Quad_domains::internal_np::vertex_domain_point);
+    for(auto v : vertices(mesh)) put(map, v, r.parametrization.vertex_points[r.simplified_graph.indices()(v)]);
+  }
+  const auto t4 = Clock::now();
+  Quad_domains::remesh_quad_domain(r.simplified_graph, r.domain, r.parametrization, r.remesh, np);
+  r.remesh_quality = Quad_domains::measure_quad_mesh(r.remesh);
+  const auto t5 = Clock::now();
+  r.domain_seconds = std::chrono::duration<double>(t3 - t2).count();
+  r.parametrization_seconds = std::chrono::duration<double>(t4 - t3).count();
+  r.remesh_seconds = std::chrono::duration<double>(t5 - t4).count();
   return r;
 }
 

@@ -11,6 +11,20 @@
 #include <CGAL/Quad_domains/read_quad_mesh.h>
 #include <CGAL/Quad_domains/size_quad_domain.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <tuple>
+
 #include <cmath>
 #include <iostream>
 #include <numeric>
@@ -200,6 +214,176 @@ TEST(Quad_domain, SizingRejectsABadInterval)
   EXPECT_THROW(QD::size_quad_domain(d, lengths, 0.0, 1.0), std::invalid_argument);
   EXPECT_THROW(QD::size_quad_domain(d, lengths, 2.0, 1.0), std::invalid_argument);
   EXPECT_THROW(QD::scale_interval_for_edge_length(-1.0), std::invalid_argument);
+}
+
+// Distances from points of the remesh (vertices, edge midpoints, face centres) to the input
+// surface, relative to the diagonal of its bounding box: RMS and maximum.
+std::pair<double, double> distance_to_input(const Mesh& input, const Mesh& remesh)
+{
+  Mesh tri = input;
+  CGAL::Polygon_mesh_processing::triangulate_faces(tri);
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+  Tree tree(faces(tri).first, faces(tri).second, tri);
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(input);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  double sum = 0, worst = 0;
+  std::size_t n = 0;
+  auto sample = [&](const K::Point_3& p) {
+    const double d = std::sqrt(tree.squared_distance(p));
+    sum += d * d;
+    worst = (std::max)(worst, d);
+    ++n;
+  };
+  for(auto v : remesh.vertices()) sample(remesh.point(v));
+  for(auto e : remesh.edges()) sample(CGAL::midpoint(remesh.point(remesh.source(remesh.halfedge(e))), remesh.point(remesh.target(remesh.halfedge(e)))));
+  for(auto f : remesh.faces()) {
+    K::Vector_3 c = CGAL::NULL_VECTOR;
+    for(auto v : CGAL::vertices_around_face(remesh.halfedge(f), remesh)) c = c + (remesh.point(v) - CGAL::ORIGIN) / 4.0;
+    sample(CGAL::ORIGIN + c);
+  }
+  return {std::sqrt(sum / double(n)) / diagonal, worst / diagonal};
+}
+
+struct Remesh_check
+{
+  std::size_t faces = 0;
+  QD::Quad_mesh_quality quality, input;
+  double rms = 0, max = 0;
+};
+
+Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double edge_factor = 1.0)
+{
+  SCOPED_TRACE(name);
+  Remesh_check c;
+  std::vector<QD::Domain_point> points(m.number_of_vertices());
+  auto point_map = CGAL::make_property_map(points);
+  auto r = CGAL::simplify_quad_domain(
+      m, QD::parameters::target_edge_length(edge_factor * mean_edge_length(m)).vertex_domain_point_map(point_map));
+  EXPECT_TRUE(r.has_domain) << r.domain_error;
+  if(!r.has_domain) return c;
+  const Mesh& out = r.remesh;
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  EXPECT_TRUE(CGAL::is_closed(out));
+  EXPECT_TRUE(CGAL::is_quad_mesh(out));
+  std::size_t non_manifold = 0;
+  for(auto v : out.vertices()) non_manifold += CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, out) ? 1 : 0;
+  EXPECT_EQ(non_manifold, 0u);
+  // One quad per unit square of the domain; V - E + F as on the input.
+  std::size_t cells = 0;
+  for(std::size_t i = 0; i < r.domain.number_of_rectangles(); ++i)
+    cells += r.domain.rectangle(i).size[0] * r.domain.rectangle(i).size[1];
+  EXPECT_EQ(out.number_of_faces(), cells);
+  EXPECT_EQ(long(out.number_of_vertices()) - long(out.number_of_edges()) + long(out.number_of_faces()),
+            long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()));
+  // Irregular vertices: exactly the corners of valence other than 4, with those valences.
+  std::multiset<std::size_t> corners, irregular;
+  for(std::size_t n = 0; n < r.domain.number_of_nodes(); ++n)
+    if(r.domain.node_valence(n) != 4) corners.insert(r.domain.node_valence(n));
+  for(auto v : out.vertices())
+    if(out.degree(v) != 4) irregular.insert(out.degree(v));
+  EXPECT_EQ(irregular, corners);
+  // The package's own extraction on the remesh: one rectangular patch per rectangle.
+  const Graph again = QD::extract_separatrix_graph(out);
+  EXPECT_EQ(again.number_of_patches(), r.domain.number_of_rectangles());
+  EXPECT_EQ(again.number_of_rectangular_patches(), again.number_of_patches());
+  EXPECT_EQ(again.number_of_crossings(), r.simplified_graph.number_of_crossings());
+  // Every vertex has a domain point inside its rectangle (the map given as a named parameter).
+  std::size_t outside = 0, mismatched = 0;
+  for(auto v : m.vertices()) {
+    const QD::Domain_point& p = points[std::size_t(v)];
+    const auto& size = r.domain.rectangle(p.rectangle).size;
+    if(p.u < -1e-9 || p.v < -1e-9 || p.u > double(size[0]) + 1e-9 || p.v > double(size[1]) + 1e-9) ++outside;
+    const QD::Domain_point& q = r.parametrization.vertex_points[r.simplified_graph.indices()(v)];
+    mismatched += p.rectangle == q.rectangle && p.u == q.u && p.v == q.v ? 0 : 1;
+  }
+  EXPECT_EQ(outside, 0u);
+  EXPECT_EQ(mismatched, 0u);
+  // Smoothing (Sec. 4.4): the energy never increases from pass to pass, and no triangle folds
+  // in the parameter domain (none does in the initial map).
+  const QD::Smoothing_statistics& sm = r.smoothing;
+  EXPECT_FALSE(sm.energy.empty());
+  for(std::size_t i = 1; i < sm.energy.size(); ++i) EXPECT_LE(sm.energy[i], sm.energy[i - 1]) << "pass " << i;
+  EXPECT_EQ(sm.flipped_before, 0u);
+  EXPECT_EQ(sm.flipped_after, 0u);
+  std::cout << name << ": smoothing " << sm.energy.front() << " -> " << sm.energy.back() << " in " << sm.step.size()
+            << " passes, folded triangles " << sm.flipped_before << " -> " << sm.flipped_after << ", "
+            << sm.moved_to_other_rectangle << " vertices moved to another rectangle\n";
+  c.faces = out.number_of_faces();
+  c.quality = QD::measure_quad_mesh(out);
+  c.input = QD::measure_quad_mesh(m);
+  std::tie(c.rms, c.max) = distance_to_input(m, out);
+  std::cout << name << ": " << r.domain.number_of_rectangles() << " rectangles, remesh " << c.faces << " quads, "
+            << c.quality.irregular_vertices << " irregular; angle deviation " << c.quality.angle_deviation_deg
+            << " deg (input " << c.input.angle_deviation_deg << "), edge ratio " << c.quality.edge_ratio << " (input "
+            << c.input.edge_ratio << "), folded " << c.quality.folded_quads << "; distance RMS " << 100 * c.rms
+            << " %, max " << 100 * c.max << " % of the diagonal\n";
+  return c;
+}
+
+TEST(Remesh, ValidOnGeneratedMeshes)
+{
+  Mesh m;
+  QD::make_twisted_cube(8, 1, m);
+  expect_valid_remesh("twisted cube 8/1", m);
+  QD::make_twisted_cube(16, 3, m);
+  expect_valid_remesh("twisted cube 16/3", m);
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
+  expect_valid_remesh("helical torus", m);
+}
+
+TEST(Remesh, HalvingTheEdgeLengthQuadruplesTheQuads)
+{
+  Mesh m;
+  QD::make_twisted_cube(16, 3, m);
+  const Remesh_check coarse = expect_valid_remesh("twisted cube 16/3, coarse", m, 2.0);
+  const Remesh_check fine = expect_valid_remesh("twisted cube 16/3, fine", m, 1.0);
+  ASSERT_GT(coarse.faces, 0u);
+  const double ratio = double(fine.faces) / double(coarse.faces);
+  EXPECT_GT(ratio, 2.5);
+  EXPECT_LT(ratio, 6.0);
+}
+
+TEST(Remesh, ValidOnSharedMeshes)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  std::vector<std::filesystem::path> files;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for(const auto& file : files) {
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
+    if(QD::extract_separatrix_graph(m).number_of_singular_nodes() == 0) continue; // no domain yet without singularities
+    const Remesh_check c = expect_valid_remesh(file.filename().string(), m);
+    EXPECT_LE(c.rms, 0.005) << file;
+    EXPECT_LE(c.max, 0.02) << file;
+  }
+}
+
+TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
+{
+  const auto dir = fresh_dir("remesh_tool");
+  Mesh m;
+  QD::make_twisted_cube(8, 1, m);
+  const auto input = dir / "cube.off";
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(input.string(), m));
+  const auto out = dir / "out";
+  const Tool_result t = run_tool("simplify " + input.string() + " -o " + out.string() + " --quiet --edge-length 0.5");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  Mesh remesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh((out / "remesh.obj").string(), remesh));
+  EXPECT_TRUE(CGAL::is_quad_mesh(remesh));
+  EXPECT_TRUE(CGAL::is_closed(remesh));
+  std::ifstream csv(out / "parametrization.csv");
+  std::size_t lines = 0;
+  for(std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, m.number_of_vertices() + 1);
+  const std::string domain = slurp(out / "domain.json");
+  EXPECT_NE(domain.find("\"rectangles\""), std::string::npos);
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"remesh\": {\"vertices\": " + std::to_string(remesh.number_of_vertices())), std::string::npos) << summary;
+  EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
 }
 
 } // namespace

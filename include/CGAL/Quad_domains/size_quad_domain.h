@@ -108,11 +108,11 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 }
 
 /// \ingroup PkgQuadDomainsRef
-/// The interval of scales w for a target edge length `L` of the remesh: [1 / (1.25 L), 1.25 / L].
+/// The interval of scales w for a target edge length `L` of the remesh: [1 / (1.1 L), 1.1 / L].
 inline std::pair<double, double> scale_interval_for_edge_length(double L)
 {
   if(!(L > 0) || !std::isfinite(L)) throw std::invalid_argument("the target edge length must be positive and finite");
-  return {1.0 / (1.25 * L), 1.25 / L};
+  return {1.0 / (1.1 * L), 1.1 / L};
 }
 
 } // namespace Quad_domains

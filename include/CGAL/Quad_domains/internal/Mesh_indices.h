@@ -9,6 +9,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
+#include <vector>
 #include <cstddef>
 
 namespace CGAL {
@@ -43,6 +44,14 @@ public:
   std::size_t operator()(vertex_descriptor v) const { return get(vim_, v); }
   std::size_t operator()(halfedge_descriptor h) const { return get(him_, h); }
   std::size_t operator()(face_descriptor f) const { return get(fim_, f); }
+
+  /// The vertices of `mesh` by index (null where an index is unused).
+  std::vector<vertex_descriptor> vertices_by_index(const PolygonMesh& mesh) const
+  {
+    std::vector<vertex_descriptor> v(nv_);
+    for(vertex_descriptor x : vertices(mesh)) v[get(vim_, x)] = x;
+    return v;
+  }
 
   std::size_t vertex_bound() const { return nv_; }
   std::size_t halfedge_bound() const { return nh_; }

@@ -48,7 +48,7 @@ public:
   /// Waits for the job; an exception it threw is thrown here, in the caller's thread.
   void wait()
   {
-    for(int i = 0; i < spins && !done_.load(std::memory_order_acquire); ++i) relax();
+    for(int i = 0; i < spins && !done_.load(std::memory_order_acquire); ++i) relax(i);
     std::unique_lock<std::mutex> lock(mutex_);
     finished_.wait(lock, [this] { return done_.load(std::memory_order_acquire); });
     if(error_ != nullptr) {
@@ -61,19 +61,24 @@ public:
 private:
   static constexpr int spins = 1 << 16; // a few milliseconds at most
 
-  static void relax()
+  // A pause, and now and then a yield: on a machine busy with other work the spinning thread
+  // then hands its core to whoever needs it instead of starving it.
+  static void relax(int i)
   {
 #if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#else
-    std::this_thread::yield();
+    if(i % 32 != 31) {
+      __builtin_ia32_pause();
+      return;
+    }
 #endif
+    (void)i;
+    std::this_thread::yield();
   }
 
   void loop()
   {
     for(;;) {
-      for(int i = 0; i < spins && !pending_.load(std::memory_order_acquire); ++i) relax();
+      for(int i = 0; i < spins && !pending_.load(std::memory_order_acquire); ++i) relax(i);
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [this] { return stop_ || pending_.load(std::memory_order_acquire); });

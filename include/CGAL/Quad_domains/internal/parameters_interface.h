@@ -13,3 +13,6 @@ QUAD_DOMAINS_add_named_parameter(retry_unchanged_openings_t, retry_unchanged_ope
 QUAD_DOMAINS_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)
 QUAD_DOMAINS_add_named_parameter(cycle_visitor_t, cycle_visitor, cycle_visitor)
 QUAD_DOMAINS_add_named_parameter(progress_t, progress, progress)
+QUAD_DOMAINS_add_named_parameter(target_edge_length_t, target_edge_length, target_edge_length)
+QUAD_DOMAINS_add_named_parameter(scale_interval_t, scale_interval, scale_interval)
+QUAD_DOMAINS_add_named_parameter(vertex_domain_point_t, vertex_domain_point, vertex_domain_point_map)

@@ -1,0 +1,36 @@
+// Prints, per shared quad mesh (and per generated one), the whole pipeline with default
+// settings: the domain, the remesh's quality next to the input's (the paper's Table 1: mean
+// deviation of quad corners from 90 degrees, mean shortest / longest edge per quad), folded
+// quads, and the seconds of each stage.
+// Usage: benchmark_pipeline [DATA_DIR]
+#include "shared_meshes.h"
+
+#include <CGAL/simplify_quad_domain.h>
+
+namespace QD = CGAL::Quad_domains;
+using quad_domains_benchmark::Mesh;
+
+int main(int argc, char** argv)
+{
+  const std::string data = argc > 1 ? argv[1] : QUAD_DOMAINS_DATA_DIR;
+  std::printf("%-24s %5s %7s %6s %6s %6s %6s %6s %5s | %7s %7s %6s %6s %6s %7s\n", "mesh", "rects", "quads", "angle",
+              "angle'", "ratio", "ratio'", "folded", "", "extract", "simplif", "domain", "param", "remesh", "total");
+  quad_domains_benchmark::for_each_mesh(data, [&](const std::string& name, const Mesh& mesh) {
+    const auto r = CGAL::simplify_quad_domain(mesh);
+    const QD::Quad_mesh_quality input = QD::measure_quad_mesh(mesh);
+    const double total =
+        r.extraction_seconds + r.simplification_seconds + r.domain_seconds + r.parametrization_seconds + r.remesh_seconds;
+    if(!r.has_domain) {
+      std::printf("%-24s no domain: %s\n", name.c_str(), r.domain_error.c_str());
+      return;
+    }
+    const QD::Quad_mesh_quality& q = r.remesh_quality;
+    std::printf("%-24s %5zu %7zu %6.2f %6.2f %6.3f %6.3f %6zu %5s | %7.3f %7.3f %6.3f %6.3f %6.3f %7.3f\n", name.c_str(),
+                r.domain.number_of_rectangles(), q.faces, input.angle_deviation_deg, q.angle_deviation_deg, input.edge_ratio,
+                q.edge_ratio, q.folded_quads, "", r.extraction_seconds, r.simplification_seconds, r.domain_seconds,
+                r.parametrization_seconds, r.remesh_seconds, total);
+    std::fflush(stdout);
+  });
+  std::printf("angle, ratio: the input's; angle', ratio': the remesh's; param: parametrization and smoothing\n");
+  return 0;
+}

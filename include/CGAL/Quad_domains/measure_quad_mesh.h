@@ -1,0 +1,87 @@
+// The quality of a quad mesh as the paper's Table 1 measures it: the average deviation of the
+// quad corners from a right angle and the average ratio of shortest to longest edge per quad;
+// with the counts a remesh is checked by (irregular vertices, folded quads).
+#ifndef CGAL_QUAD_DOMAINS_MEASURE_QUAD_MESH_H
+#define CGAL_QUAD_DOMAINS_MEASURE_QUAD_MESH_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Kernel_traits.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace CGAL {
+namespace Quad_domains {
+
+/// \ingroup PkgQuadDomainsRef
+struct Quad_mesh_quality
+{
+  std::size_t vertices = 0;
+  std::size_t faces = 0;
+  std::size_t irregular_vertices = 0; ///< interior vertices of valence other than 4
+  double angle_deviation_deg = 0;     ///< mean over quad corners of |angle - 90 degrees|
+  double edge_ratio = 0;              ///< mean over quads of shortest / longest edge
+  std::size_t folded_quads = 0;       ///< quads with a corner turned against the quad's normal
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// Measures the quads of `mesh` (faces with another number of sides are counted, not measured).
+/// A quad is folded when the normal of one of its corners (the cross product of its two edges)
+/// points against the quad's normal (Newell's), as at a bow tie or a reflex corner.
+template <class PolygonMesh>
+Quad_mesh_quality measure_quad_mesh(const PolygonMesh& mesh)
+{
+  const auto vpm = get_const_property_map(CGAL::vertex_point, mesh);
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  Quad_mesh_quality q;
+  q.vertices = num_vertices(mesh);
+  q.faces = num_faces(mesh);
+  for(auto v : vertices(mesh))
+    if(!is_border(v, mesh) && halfedge(v, mesh) != boost::graph_traits<PolygonMesh>::null_halfedge() && degree(v, mesh) != 4)
+      ++q.irregular_vertices;
+  double angles = 0, ratios = 0;
+  std::size_t corners = 0, quads = 0;
+  for(auto f : faces(mesh)) {
+    std::array<Point, 4> p;
+    std::size_t n = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
+      if(n < 4) p[n] = get(vpm, v);
+      ++n;
+    }
+    if(n != 4) continue;
+    ++quads;
+    Vector normal = NULL_VECTOR; // Newell
+    for(int i = 0; i < 4; ++i) normal = normal + CGAL::cross_product(p[i] - CGAL::ORIGIN, p[(i + 1) % 4] - CGAL::ORIGIN);
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+    bool folded = false;
+    for(int i = 0; i < 4; ++i) {
+      const Vector a = p[(i + 1) % 4] - p[i], b = p[(i + 3) % 4] - p[i];
+      const double la = std::sqrt(CGAL::to_double(a.squared_length())), lb = std::sqrt(CGAL::to_double(b.squared_length()));
+      shortest = (std::min)(shortest, la);
+      longest = (std::max)(longest, la);
+      if(la > 0 && lb > 0) {
+        const double c = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(a * b) / (la * lb)));
+        angles += std::abs(std::acos(c) * 180.0 / 3.14159265358979323846 - 90.0);
+      } else {
+        angles += 90.0;
+      }
+      ++corners;
+      if(!(CGAL::to_double(CGAL::cross_product(a, b) * normal) > 0)) folded = true;
+    }
+    ratios += longest > 0 ? shortest / longest : 0.0;
+    q.folded_quads += folded ? 1 : 0;
+  }
+  q.angle_deviation_deg = corners > 0 ? angles / double(corners) : 0.0;
+  q.edge_ratio = quads > 0 ? ratios / double(quads) : 0.0;
+  return q;
+}
+
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,193 @@
+// The parametrization of the mesh over the abstract domain (Sec. 4.3): the triangle mesh M
+// obtained by splitting each quad along its shorter diagonal, each patch mapped onto its
+// rectangle with its boundary fixed (corners to corners, sides by arc length) and its interior
+// by mean value coordinates (CGAL's Surface_mesh_parameterization), which cannot fold on a
+// convex border.
+#ifndef CGAL_QUAD_DOMAINS_PARAMETRIZE_OVER_QUAD_DOMAIN_H
+#define CGAL_QUAD_DOMAINS_PARAMETRIZE_OVER_QUAD_DOMAIN_H
+
+#include <CGAL/Quad_domains/Quad_domain.h>
+#include <CGAL/Quad_domains/parameters.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <array>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_domains {
+
+/// \ingroup PkgQuadDomainsRef
+/// A triangle of M (half of a quad of the input) with the coordinates of its corners in the
+/// frame of one rectangle of the domain.
+struct Parametrized_triangle
+{
+  std::array<std::size_t, 3> vertices{}; ///< vertex indices of the input mesh (`Separatrix_graph::indices()`)
+  std::size_t face = 0;                 ///< the quad it is half of, by face index
+  std::array<std::array<double, 2>, 3> uv{};
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// A parametrization of the input mesh over a `Quad_domain`.
+struct Quad_domain_parametrization
+{
+  /// Per rectangle, the triangles laid in its frame; together they cover it.
+  std::vector<std::vector<Parametrized_triangle>> triangles;
+  /// Per input vertex index, its domain point (a vertex on a side or at a corner is given in the
+  /// rectangle of least index among those around it).
+  std::vector<Domain_point> vertex_points;
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized).
+/// Throws `std::runtime_error` naming the patch where the parameterizer fails.
+/// \param np optional `vertex_point_map`
+template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
+                                                         const Quad_domain& domain,
+                                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef boost::graph_traits<PolygonMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  const PolygonMesh& mesh = graph.mesh();
+  const auto& index = graph.indices();
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, mesh));
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point_3;
+  typedef typename CGAL::Kernel_traits<Point_3>::Kernel Kernel;
+  typedef typename Kernel::Point_2 Point_2;
+  typedef CGAL::Surface_mesh<Point_3> Patch_mesh;
+  typedef typename Patch_mesh::Vertex_index Patch_vertex;
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+
+  CGAL_precondition(domain.number_of_rectangles() == 0 || domain.rectangle(0).size[0] > 0);
+  const std::size_t none = Quad_domain::none;
+
+  // Corners of faces (halfedge h: the corner at target(h) in face(h)) that lie in the same
+  // wedge between separatrix edges: the vertices of the patch cut open along the graph.
+  std::vector<std::size_t> wedge(index.halfedge_bound());
+  std::iota(wedge.begin(), wedge.end(), std::size_t(0));
+  auto find = [&wedge](std::size_t x) {
+    while(wedge[x] != x) x = wedge[x] = wedge[wedge[x]];
+    return x;
+  };
+  for(halfedge_descriptor h : halfedges(mesh)) {
+    if(is_border(h, mesh)) continue;
+    const halfedge_descriptor across = opposite(next(h, mesh), mesh); // the next corner around target(h)
+    if(is_border(across, mesh) || graph.arc_of_halfedge(next(h, mesh)) != none) continue;
+    wedge[find(index(h))] = find(index(across));
+  }
+
+  Quad_domain_parametrization result;
+  result.triangles.resize(domain.number_of_rectangles());
+  result.vertex_points.assign(index.vertex_bound(), Domain_point{none, 0, 0});
+
+  std::vector<std::vector<face_descriptor>> faces_of_patch(graph.number_of_patches());
+  for(face_descriptor f : faces(mesh)) faces_of_patch[graph.patch_of_face(f)].push_back(f);
+  std::vector<std::size_t> local(index.halfedge_bound(), none); // wedge root -> patch mesh vertex
+
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    const Quad_domain::Rectangle& rect = domain.rectangle(r);
+    Patch_mesh pm;
+    std::vector<std::size_t> global; // patch mesh vertex -> input vertex index
+    std::vector<std::size_t> used_roots;
+    auto vertex_of_corner = [&](halfedge_descriptor h) {
+      std::size_t& l = local[find(index(h))];
+      if(l == none) {
+        l = std::size_t(pm.add_vertex(get(vpm, target(h, mesh))));
+        global.push_back(index(target(h, mesh)));
+        used_roots.push_back(find(index(h)));
+      }
+      return Patch_vertex(static_cast<typename Patch_mesh::size_type>(l));
+    };
+    std::vector<std::size_t> triangle_face;
+    for(face_descriptor f : faces_of_patch[rect.patch]) {
+      const halfedge_descriptor h0 = halfedge(f, mesh), h1 = next(h0, mesh), h2 = next(h1, mesh), h3 = next(h2, mesh);
+      const Patch_vertex a = vertex_of_corner(h0), b = vertex_of_corner(h1), c = vertex_of_corner(h2), d = vertex_of_corner(h3);
+      // Along the shorter diagonal.
+      const bool ac = CGAL::squared_distance(pm.point(a), pm.point(c)) <= CGAL::squared_distance(pm.point(b), pm.point(d));
+      const bool added = ac ? pm.add_face(a, b, c) != Patch_mesh::null_face() && pm.add_face(a, c, d) != Patch_mesh::null_face()
+                            : pm.add_face(a, b, d) != Patch_mesh::null_face() && pm.add_face(b, c, d) != Patch_mesh::null_face();
+      if(!added) {
+        std::ostringstream m;
+        m << "patch " << rect.patch << " is not a disk once cut along the separatrices (at face " << index(f) << ")";
+        throw std::runtime_error(m.str());
+      }
+      triangle_face.push_back(index(f));
+      triangle_face.push_back(index(f));
+    }
+    // The corners of the rectangle: the wedge of the face left of each side's first halfedge.
+    std::array<Patch_vertex, 4> corner;
+    for(unsigned k = 0; k < 4; ++k) {
+      const halfedge_descriptor h = graph.dart_halfedge(rect.darts[k]);
+      corner[k] = vertex_of_corner(prev(h, mesh));
+    }
+    auto fail = [&](const std::string& why) {
+      std::ostringstream m;
+      m << "parametrization of patch " << rect.patch << " (rectangle " << r << ") failed: " << why;
+      throw std::runtime_error(m.str());
+    };
+    typename Patch_mesh::Halfedge_index border;
+    for(auto h : pm.halfedges())
+      if(pm.is_border(h)) {
+        border = h;
+        break;
+      }
+    if(border == typename Patch_mesh::Halfedge_index()) fail("the patch has no border");
+    auto uvmap = pm.template add_property_map<Patch_vertex, Point_2>("v:uv").first;
+    typedef SMP::Square_border_arc_length_parameterizer_3<Patch_mesh> Border;
+    typedef SMP::Mean_value_coordinates_parameterizer_3<Patch_mesh, Border> Parameterizer;
+    const SMP::Error_code status =
+        SMP::parameterize(pm, Parameterizer(Border(corner[0], corner[1], corner[2], corner[3])), border, uvmap);
+    if(status != SMP::OK) fail(SMP::get_error_message(status));
+
+    // The parameterizer's square may be turned or mirrored: bring corner k to corner k of the
+    // unit square, then scale to the rectangle's size.
+    const Point_2 o = uvmap[corner[0]], x = uvmap[corner[1]], y = uvmap[corner[3]];
+    const double w = double(rect.size[0]), hgt = double(rect.size[1]);
+    auto frame = [&](const Point_2& p) -> std::array<double, 2> {
+      const double px = CGAL::to_double(p.x() - o.x()), py = CGAL::to_double(p.y() - o.y());
+      const double u = px * CGAL::to_double(x.x() - o.x()) + py * CGAL::to_double(x.y() - o.y());
+      const double v = px * CGAL::to_double(y.x() - o.x()) + py * CGAL::to_double(y.y() - o.y());
+      return {u * w, v * hgt};
+    };
+    std::size_t t = 0;
+    for(auto f : pm.faces()) {
+      Parametrized_triangle tri;
+      tri.face = triangle_face[t++];
+      unsigned i = 0;
+      for(auto v : CGAL::vertices_around_face(pm.halfedge(f), pm)) {
+        tri.vertices[i] = global[std::size_t(v)];
+        tri.uv[i] = frame(uvmap[v]);
+        ++i;
+      }
+      result.triangles[r].push_back(tri);
+    }
+    for(Patch_vertex v : pm.vertices()) {
+      Domain_point& p = result.vertex_points[global[std::size_t(v)]];
+      if(p.rectangle == none) {
+        const std::array<double, 2> uv = frame(uvmap[v]);
+        p = Domain_point{r, uv[0], uv[1]};
+      }
+    }
+    for(std::size_t root : used_roots) local[root] = none;
+  }
+  return result;
+}
+
+} // namespace Quad_domains
+} // namespace CGAL
+
+#endif
