@@ -157,8 +157,17 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
                                             interval.first, interval.second);
   const auto t3 = Clock::now();
-  r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
-  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  // Sizing interleaved with smoothing (Sec. 4.6): sized again from the smoothed map, then
+  // parametrized and smoothed anew at those sizes.
+  for(int round = 0; round < 2; ++round) {
+    if(round > 0) {
+      r.sizing = Quad_domains::size_quad_domain(
+          r.domain, Quad_domains::parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph, np),
+          interval.first, interval.second);
+    }
+    r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
+    r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  }
   if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {
     const auto map = get_parameter(np, Quad_domains::internal_np::vertex_domain_point);
     for(auto v : vertices(mesh)) put(map, v, r.parametrization.vertex_points[r.simplified_graph.indices()(v)]);

@@ -5,6 +5,7 @@
 #define CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 
 #include <CGAL/Quad_domains/Quad_domain.h>
+#include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 #include <CGAL/Quad_domains/parameters.h>
 
 #include <CGAL/boost/graph/properties.h>
@@ -104,6 +105,51 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
       for(auto h : graph.arc(domain.rectangle(r).darts[k] / 2).halfedges)
         lengths[4 * r + k] +=
             std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, mesh)), get(vpm, target(h, mesh)))));
+  return lengths;
+}
+
+/// \ingroup PkgQuadDomainsRef
+/// The length of each rectangle side of `domain` on the surface as `parametrization` maps it
+/// (`side_lengths[4 * rectangle + side]`): the rectangle's size along the side times the mean
+/// stretch along that direction of the triangles laid in the rectangle (weighted by their area
+/// in the domain). Sizing again from these (Sec. 4.6) follows the parametrization as the
+/// smoothing moved it, instead of the separatrices' staircases on the mesh.
+template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Quad_domain_parametrization& parametrization,
+                                              const Separatrix_graph<PolygonMesh>& graph,
+                                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const PolygonMesh& mesh = graph.mesh();
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto by_index = graph.indices().vertices_by_index(mesh);
+  std::vector<double> lengths(4 * domain.number_of_rectangles(), 0);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    double area = 0, stretch[2] = {0, 0};
+    for(const Parametrized_triangle& t : parametrization.triangles[r]) {
+      const auto& a = t.uv[0];
+      const auto& b = t.uv[1];
+      const auto& c = t.uv[2];
+      const double e[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
+      const double det = e[0][0] * e[1][1] - e[0][1] * e[1][0];
+      if(!(det > 0)) continue;
+      const auto p0 = get(vpm, by_index[t.vertices[0]]);
+      const auto d1 = get(vpm, by_index[t.vertices[1]]) - p0, d2 = get(vpm, by_index[t.vertices[2]]) - p0;
+      // J = [d1 d2] E^-1; its columns are the surface's images of the unit steps along u and v.
+      const double inv[2][2] = {{e[1][1] / det, -e[0][1] / det}, {-e[1][0] / det, e[0][0] / det}};
+      for(int axis = 0; axis < 2; ++axis) {
+        const auto column = inv[0][axis] * d1 + inv[1][axis] * d2;
+        stretch[axis] += 0.5 * det * std::sqrt(CGAL::to_double(column.squared_length()));
+      }
+      area += 0.5 * det;
+    }
+    for(unsigned k = 0; k < 4; ++k) {
+      const double size = double(domain.rectangle(r).size[k % 2]);
+      lengths[4 * r + k] = area > 0 ? size * stretch[k % 2] / area : 0.0;
+    }
+  }
   return lengths;
 }
 
