@@ -93,7 +93,7 @@ const std::map<std::string, std::string> command_help = {
      "    parametrization.csv       per input vertex (0-based): rectangle, u, v\n"
      "    remesh.obj                the quad remesh\n"
      "  The last three need every patch of the simplified graph to be a rectangle.\n"
-     "  --edge-length L        target edge length of the remesh (default: the input's mean edge length)\n"
+     "  --edge-length L       target edge length of the remesh (default: the input's mean edge length)\n"
      "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
      "  --features MODE       none, freeze (never delete separatrices on creases) or snap (default none)\n"
      "  --crease-angle DEG    creases are edges with a dihedral angle above DEG (default 30 with\n"
