@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Quad_domains/Separatrix_graph.h>
+#include <CGAL/Quad_domains/generate_quad_meshes.h>
 
 #include <boost/graph/planar_face_traversal.hpp>
 
@@ -26,6 +27,20 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef Mesh::Vertex_index vertex_descriptor;
 typedef CGAL::Quad_domains::Separatrix_graph<Mesh> Graph;
+
+// Calls f(name, mesh) on the generated meshes the suites share: the paper's twisted cubes 8/1
+// and 16/3 and a helical torus with two collapses.
+template <class F>
+void for_each_generated_mesh(const F& f)
+{
+  Mesh m;
+  CGAL::Quad_domains::make_twisted_cube(8, 1, m);
+  f("twisted cube 8/1", m);
+  CGAL::Quad_domains::make_twisted_cube(16, 3, m);
+  f("twisted cube 16/3", m);
+  CGAL::Quad_domains::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
+  f("helical torus", m);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Independent re-derivations from the separatrix chains alone.

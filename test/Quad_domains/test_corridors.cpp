@@ -182,13 +182,7 @@ TEST(Corridors, SameMovesAsTheMeshSearchOnSharedMeshes)
 
 TEST(Corridors, SameMovesAsTheMeshSearchOnGeneratedMeshes)
 {
-  Mesh m;
-  QD::make_twisted_cube(8, 1, m);
-  expect_same_moves("twisted cube 8/1", m);
-  QD::make_twisted_cube(16, 3, m);
-  expect_same_moves("twisted cube 16/3", m);
-  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
-  expect_same_moves("helical torus", m);
+  for_each_generated_mesh([](const std::string& name, const Mesh& m) { expect_same_moves(name, m); });
 }
 
 // The bounds the search prunes with, against a plain forward Dijkstra over the staircase steps

@@ -171,13 +171,7 @@ void check_mesh(const std::string& name, const Mesh& m)
 
 TEST(Quad_domain, GluingMatchesTheMeshOnGeneratedMeshes)
 {
-  Mesh m;
-  QD::make_twisted_cube(8, 1, m);
-  check_mesh("twisted cube 8/1", m);
-  QD::make_twisted_cube(16, 3, m);
-  check_mesh("twisted cube 16/3", m);
-  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
-  check_mesh("helical torus", m);
+  for_each_generated_mesh([](const std::string& name, const Mesh& m) { check_mesh(name, m); });
 }
 
 TEST(Quad_domain, GluingMatchesTheMeshOnSharedMeshes)
@@ -324,13 +318,7 @@ Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double 
 
 TEST(Remesh, ValidOnGeneratedMeshes)
 {
-  Mesh m;
-  QD::make_twisted_cube(8, 1, m);
-  expect_valid_remesh("twisted cube 8/1", m);
-  QD::make_twisted_cube(16, 3, m);
-  expect_valid_remesh("twisted cube 16/3", m);
-  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
-  expect_valid_remesh("helical torus", m);
+  for_each_generated_mesh([](const std::string& name, const Mesh& m) { expect_valid_remesh(name, m); });
 }
 
 TEST(Remesh, HalvingTheEdgeLengthQuadruplesTheQuads)
