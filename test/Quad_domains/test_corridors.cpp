@@ -169,10 +169,7 @@ void expect_same_moves(const std::string& name, const Mesh& m)
 TEST(Corridors, SameMovesAsTheMeshSearchOnSharedMeshes)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
-  std::vector<std::filesystem::path> files;
-  for(const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for(const auto& file : files) {
+  for(const auto& file : sorted_files(dir)) {
     Mesh m;
     ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
     if(QD::extract_separatrix_graph(m).number_of_separatrices() == 0) continue;

@@ -336,10 +336,7 @@ TEST(Remesh, HalvingTheEdgeLengthQuadruplesTheQuads)
 TEST(Remesh, ValidOnSharedMeshes)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
-  std::vector<std::filesystem::path> files;
-  for(const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for(const auto& file : files) {
+  for(const auto& file : sorted_files(dir)) {
     Mesh m;
     ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
     if(QD::extract_separatrix_graph(m).number_of_singular_nodes() == 0) continue; // no domain yet without singularities

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +27,15 @@ inline std::string shared_quad_dir()
 {
   std::filesystem::path dir = std::filesystem::path(QUAD_DOMAINS_DATA_DIR) / "quad";
   return std::filesystem::is_directory(dir) ? dir.string() : std::string();
+}
+
+// The files of a folder, in name order (so that runs print in the same order).
+inline std::vector<std::filesystem::path> sorted_files(const std::string& dir)
+{
+  std::vector<std::filesystem::path> files;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 #define QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir)                                              \
