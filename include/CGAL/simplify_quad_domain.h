@@ -157,17 +157,26 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
                                             interval.first, interval.second);
   const auto t3 = Clock::now();
-  // Sizing interleaved with smoothing (Sec. 4.6): sized again from the smoothed map, then
-  // parametrized and smoothed anew at those sizes.
-  for(int round = 0; round < 2; ++round) {
-    if(round > 0) {
-      r.sizing = Quad_domains::size_quad_domain(
-          r.domain, Quad_domains::parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph, np),
-          interval.first, interval.second);
+  // Sizing interleaved with smoothing (Sec. 4.6): sized again from the smoothed map's stretch;
+  // every point keeps its place relative to its rectangle, and the smoothing goes on.
+  r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
+  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  {
+    std::vector<std::array<std::size_t, 2>> old_size(r.domain.number_of_rectangles());
+    for(std::size_t i = 0; i < old_size.size(); ++i) old_size[i] = r.domain.rectangle(i).size;
+    r.sizing = Quad_domains::size_quad_domain(
+        r.domain, Quad_domains::parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph, np),
+        interval.first, interval.second);
+    for(Quad_domains::Domain_point& p : r.parametrization.vertex_points) {
+      if(p.rectangle == Quad_domains::Quad_domain::none) continue;
+      p.u *= double(r.domain.rectangle(p.rectangle).size[0]) / double(old_size[p.rectangle][0]);
+      p.v *= double(r.domain.rectangle(p.rectangle).size[1]) / double(old_size[p.rectangle][1]);
     }
-    r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
-    r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
   }
+  const Quad_domains::Smoothing_statistics first = r.smoothing;
+  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  r.smoothing.flipped_before = first.flipped_before;
+  r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle;
   if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {
     const auto map = get_parameter(np, Quad_domains::internal_np::vertex_domain_point);
     for(auto v : vertices(mesh)) put(map, v, r.parametrization.vertex_points[r.simplified_graph.indices()(v)]);

@@ -6,6 +6,7 @@
 
 #include <CGAL/simplify_quad_domain.h>
 
+#include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/read_quad_mesh.h>
@@ -210,6 +211,142 @@ TEST(Quad_domain, SizingRejectsABadInterval)
   EXPECT_THROW(QD::scale_interval_for_edge_length(-1.0), std::invalid_argument);
 }
 
+// Interpolation domains (Sec. 4.2): on every piece, the map to the chart and back is the
+// identity; across every side shared inside a domain, both rectangles give the same chart
+// point; a Vertex domain has as many pieces as its node has corners, and every one of them sends
+// the corner to the chart's origin; a point inside a piece of a one-to-one domain comes back
+// from the chart into its own rectangle. And every triangle of the initial parametrization is
+// laid in a domain, unfolded.
+void expect_consistent_interpolation_domains(const std::string& name, const Mesh& m)
+{
+  SCOPED_TRACE(name);
+  const auto r = CGAL::simplify_quad_domain(m);
+  ASSERT_TRUE(r.has_domain) << r.domain_error;
+  const QD::Quad_domain& d = r.domain;
+  const QD::Interpolation_domains domains(d);
+  std::size_t vertex_domains = 0, checked = 0, round_trip = 0, homes = 0, sides = 0, seams = 0, corners = 0;
+  for(std::size_t e = 0; e < domains.size(); ++e) {
+    const QD::Interpolation_domain& E = domains[e];
+    const std::size_t n = E.number_of_pieces();
+    if(E.kind() == QD::Interpolation_domain::vertex) {
+      ++vertex_domains;
+      const std::size_t node = d.rectangle(E.piece(0).rectangle).corners[E.piece(0).anchor];
+      EXPECT_EQ(n, d.node_valence(node));
+      for(std::size_t i = 0; i < n; ++i) {
+        const auto c = d.corner_point(E.piece(i).rectangle, E.piece(i).anchor);
+        const auto x = E.to_chart(i, c[0], c[1]);
+        corners += std::hypot(x[0], x[1]) > 1e-9 ? 1 : 0;
+        EXPECT_EQ(d.rectangle(E.piece(i).rectangle).corners[E.piece(i).anchor], node);
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i) {
+      const QD::Interpolation_domain::Piece& p = E.piece(i);
+      const auto& size = d.rectangle(p.rectangle).size;
+      for(double fu : {0.1, 0.37, 0.5, 0.93})
+        for(double fv : {0.05, 0.4, 0.77}) {
+          const double u = fu * double(size[0]), v = fv * double(size[1]);
+          const auto x = E.to_chart(i, u, v);
+          const auto back = E.from_chart(i, x);
+          ++checked;
+          round_trip += std::hypot(back[0] - u, back[1] - v) > 1e-9 * (1 + u + v) ? 1 : 0;
+          if(E.is_injective()) {
+            const QD::Domain_point q = E.from_chart(d, x);
+            homes += q.rectangle == p.rectangle && std::hypot(q.u - u, q.v - v) <= 1e-9 * (1 + u + v) ? 0 : 1;
+          }
+        }
+      // The sides shared inside the domain: the anchor side of an Edge domain's first piece;
+      // between consecutive pieces of a Vertex domain, the side arriving at the corner.
+      for(std::size_t j = 0; j < n; ++j) {
+        unsigned k = 4;
+        if(E.kind() == QD::Interpolation_domain::edge && i == 0 && j == 1) k = p.anchor;
+        if(E.kind() == QD::Interpolation_domain::vertex && j == (i + 1) % n) k = (p.anchor + 3) % 4;
+        if(k == 4) continue;
+        ASSERT_EQ(d.glued({p.rectangle, k}).rectangle, E.piece(j).rectangle);
+        const auto c0 = d.corner_point(p.rectangle, k), c1 = d.corner_point(p.rectangle, k + 1);
+        for(double f : {0.0, 0.25, 0.5, 1.0}) {
+          const double u = c0[0] + f * (c1[0] - c0[0]), v = c0[1] + f * (c1[1] - c0[1]);
+          const auto q = d.across({p.rectangle, k}, u, v);
+          const auto x = E.to_chart(i, u, v), y = E.to_chart(j, q[0], q[1]);
+          ++sides;
+          seams += std::hypot(x[0] - y[0], x[1] - y[1]) > 1e-9 * (1 + std::hypot(x[0], x[1])) ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(vertex_domains, d.number_of_nodes());
+  EXPECT_EQ(round_trip, 0u) << "of " << checked;
+  EXPECT_EQ(homes, 0u);
+  EXPECT_EQ(seams, 0u) << "of " << sides;
+  EXPECT_EQ(corners, 0u);
+  EXPECT_GT(sides, 0u);
+  // The partitions of the smoothing (Sec. 4.4): each rectangle in one domain that has it; the
+  // choice greedy in kind order (a one-to-one Vertex domain left out overlaps a chosen Vertex
+  // domain; an Edge domain left out overlaps a chosen Vertex or Edge domain); and, as the node
+  // longest on a boundary goes first, every one-to-one Vertex domain chosen within as many
+  // passes as there are of them.
+  QD::internal::Domain_partitioner partitioner(domains);
+  std::size_t injective_vertex = 0;
+  for(std::size_t e = 0; e < domains.size(); ++e)
+    injective_vertex += domains[e].kind() == QD::Interpolation_domain::vertex && domains[e].is_injective() ? 1 : 0;
+  std::vector<char> ever(domains.size(), 0);
+  std::size_t misplaced = 0, not_greedy = 0;
+  for(std::size_t pass = 0; pass < (std::max)(injective_vertex, std::size_t(1)); ++pass) {
+    std::array<std::size_t, 3> kinds;
+    const std::vector<std::size_t> of = partitioner.next(pass, kinds);
+    std::vector<char> chosen(domains.size(), 0);
+    for(std::size_t rect = 0; rect < d.number_of_rectangles(); ++rect) {
+      misplaced += of[rect] < domains.size() && domains[of[rect]].contains(rect) ? 0 : 1;
+      if(of[rect] < domains.size()) chosen[of[rect]] = ever[of[rect]] = 1;
+    }
+    std::array<std::size_t, 3> counted{{0, 0, 0}};
+    for(std::size_t e = 0; e < domains.size(); ++e) {
+      counted[std::size_t(domains[e].kind())] += chosen[e];
+      if(chosen[e] || !domains[e].is_injective() || domains[e].kind() == QD::Interpolation_domain::face) continue;
+      bool blocked = false;
+      for(std::size_t i = 0; i < domains[e].number_of_pieces(); ++i) {
+        const std::size_t owner = of[domains[e].piece(i).rectangle];
+        blocked = blocked || int(domains[owner].kind()) >= int(domains[e].kind());
+      }
+      not_greedy += blocked ? 0 : 1;
+    }
+    EXPECT_EQ(counted[2], kinds[0]);
+    EXPECT_EQ(counted[1], kinds[1]);
+    EXPECT_EQ(counted[0], kinds[2]);
+  }
+  std::size_t never = 0;
+  for(std::size_t e = 0; e < domains.size(); ++e)
+    never += domains[e].kind() == QD::Interpolation_domain::vertex && domains[e].is_injective() && !ever[e] ? 1 : 0;
+  EXPECT_EQ(misplaced, 0u);
+  EXPECT_EQ(not_greedy, 0u);
+  EXPECT_EQ(never, 0u) << "of " << injective_vertex;
+  // The initial parametrization: every triangle laid, none folded.
+  const QD::Quad_domain_parametrization initial = QD::parametrize_over_quad_domain(r.simplified_graph, d);
+  std::size_t unlaid = 0, folded = 0;
+  for(const QD::Parametrized_triangle& t : initial.triangles) {
+    const auto& p = initial.vertex_points;
+    const QD::Laid_triangle l = domains.lay({{p[t.vertices[0]], p[t.vertices[1]], p[t.vertices[2]]}});
+    if(l.domain == QD::Laid_triangle::none) ++unlaid;
+    else folded += l.signed_area() < -1e-12 ? 1 : 0;
+  }
+  EXPECT_EQ(unlaid, 0u);
+  EXPECT_EQ(folded, 0u);
+  std::cout << name << ": " << domains.size() << " interpolation domains, " << checked << " round trips, " << sides
+            << " side points, " << initial.triangles.size() << " triangles laid\n";
+}
+
+TEST(Interpolation_domain, MapsInvertAndAgreeAlongSharedSides)
+{
+  for_each_generated_mesh([](const std::string& name, const Mesh& m) {
+    if(QD::extract_separatrix_graph(m).number_of_singular_nodes() > 0) expect_consistent_interpolation_domains(name, m);
+  });
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* file : {"fandisk_quad.off", "fertility_quad.off", "holes3_quad.obj"}) {
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh(dir + "/" + file, m).has_errors());
+    expect_consistent_interpolation_domains(file, m);
+  }
+}
+
 // Distances from points of the remesh (vertices, edge midpoints, face centres) to the input
 // surface, relative to the diagonal of its bounding box: RMS and maximum.
 std::pair<double, double> distance_to_input(const Mesh& input, const Mesh& remesh)
@@ -301,7 +438,8 @@ Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double 
   for(std::size_t i = 1; i < sm.energy.size(); ++i) EXPECT_LE(sm.energy[i], sm.energy[i - 1]) << "pass " << i;
   EXPECT_EQ(sm.flipped_before, 0u);
   EXPECT_EQ(sm.flipped_after, 0u);
-  std::cout << name << ": smoothing " << sm.energy.front() << " -> " << sm.energy.back() << " in " << sm.step.size()
+  EXPECT_EQ(sm.unlaid, 0u);
+  std::cout << name << ": smoothing " << sm.energy.front() << " -> " << sm.energy.back() << " in " << sm.partition.size()
             << " passes, folded triangles " << sm.flipped_before << " -> " << sm.flipped_after << ", "
             << sm.moved_to_other_rectangle << " vertices moved to another rectangle\n";
   c.faces = out.number_of_faces();

@@ -108,6 +108,22 @@ public:
   /// other way along the shared arc.
   unsigned quarter_turns(Domain_side s) const { return (glued(s).side + 6 - s.side) % 4; }
 
+  /// The point `p` brought into the rectangle where it lies: while it is beyond a side of its
+  /// rectangle, it is carried across the side it is farthest beyond (four times at most, so a
+  /// point far beyond a corner of valence other than 4 lands near it, maybe still outside).
+  Domain_point settled(Domain_point p) const
+  {
+    for(int steps = 0; steps < 4; ++steps) {
+      const double w = double(rectangles_[p.rectangle].size[0]), h = double(rectangles_[p.rectangle].size[1]);
+      const std::array<double, 4> beyond{{-p.v, p.u - w, p.v - h, -p.u}};
+      const unsigned side = unsigned(std::max_element(beyond.begin(), beyond.end()) - beyond.begin());
+      if(!(beyond[side] > 0)) break;
+      const std::array<double, 2> q = across({p.rectangle, side}, p.u, p.v);
+      p = Domain_point{glued({p.rectangle, side}).rectangle, q[0], q[1]};
+    }
+    return p;
+  }
+
   static std::array<double, 2> rotate(unsigned quarter_turns, double x, double y)
   {
     switch(quarter_turns % 4) {

@@ -27,23 +27,22 @@ namespace CGAL {
 namespace Quad_domains {
 
 /// \ingroup PkgQuadDomainsRef
-/// A triangle of M (half of a quad of the input) with the coordinates of its corners in the
-/// frame of one rectangle of the domain.
+/// A triangle of M (half of a quad of the input). Where it lies in the domain follows from the
+/// domain points of its vertices (`Interpolation_domains::lay()`).
 struct Parametrized_triangle
 {
-  std::array<std::size_t, 3> vertices{}; ///< vertex indices of the input mesh (`Separatrix_graph::indices()`)
+  std::array<std::size_t, 3> vertices{}; ///< vertex indices of the input mesh (`Separatrix_graph::indices()`), counter-clockwise
   std::size_t face = 0;                 ///< the quad it is half of, by face index
-  std::array<std::array<double, 2>, 3> uv{};
 };
 
 /// \ingroup PkgQuadDomainsRef
-/// A parametrization of the input mesh over a `Quad_domain`.
+/// A parametrization of the input mesh over a `Quad_domain` (Sec. 4.1): a domain point per
+/// vertex, interpolated linearly over the triangles of M in their interpolation domains.
 struct Quad_domain_parametrization
 {
-  /// Per rectangle, the triangles laid in its frame; together they cover it.
-  std::vector<std::vector<Parametrized_triangle>> triangles;
-  /// Per input vertex index, its domain point (a vertex on a side or at a corner is given in the
-  /// rectangle of least index among those around it).
+  std::vector<Parametrized_triangle> triangles; ///< the triangles of M, patch by patch
+  /// Per input vertex index, its domain point (initially, a vertex on a side or at a corner is
+  /// given in the rectangle of least index among those around it).
   std::vector<Domain_point> vertex_points;
 };
 
@@ -91,7 +90,6 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   }
 
   Quad_domain_parametrization result;
-  result.triangles.resize(domain.number_of_rectangles());
   result.vertex_points.assign(index.vertex_bound(), Domain_point{none, 0, 0});
 
   std::vector<std::vector<face_descriptor>> faces_of_patch(graph.number_of_patches());
@@ -168,12 +166,8 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
       Parametrized_triangle tri;
       tri.face = triangle_face[t++];
       unsigned i = 0;
-      for(auto v : CGAL::vertices_around_face(pm.halfedge(f), pm)) {
-        tri.vertices[i] = global[std::size_t(v)];
-        tri.uv[i] = frame(uvmap[v]);
-        ++i;
-      }
-      result.triangles[r].push_back(tri);
+      for(auto v : CGAL::vertices_around_face(pm.halfedge(f), pm)) tri.vertices[i++] = global[std::size_t(v)];
+      result.triangles.push_back(tri);
     }
     for(Patch_vertex v : pm.vertices()) {
       Domain_point& p = result.vertex_points[global[std::size_t(v)]];

@@ -6,6 +6,7 @@
 #ifndef CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 
+#include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 
@@ -50,45 +51,84 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
   remesh.clear();
   auto rectangle_of_face = remesh.template add_property_map<typename Remesh::Face_index, std::size_t>("f:rectangle", 0).first;
 
-  // Corners: one vertex per node.
+  // The vertices first: one per node, one per integer point inside an arc (made from the
+  // rectangle on the left of its forward dart, from its source to its target), one per integer
+  // point inside a rectangle. `sample[r][i * (h + 1) + j]` is the vertex at (i, j) of rectangle
+  // r, so a point on a side or at a corner is the same vertex from every rectangle there.
   std::vector<Remesh_vertex> node_vertex(graph.number_of_nodes());
-  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n)
-    node_vertex[n] = remesh.add_vertex(Point_3(get(vpm, graph.node(n).vertex)));
-
-  // Every integer point of every rectangle, on the surface: in the triangle where it lies
-  // deepest, among the rectangle's own and those of its neighbours seen across the shared
-  // sides (after smoothing, the surface near a side may be parametrized from either).
-  std::vector<std::vector<Point_3>> grid_point(domain.number_of_rectangles());
-  std::vector<std::vector<double>> grid_depth(domain.number_of_rectangles());
+  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n) node_vertex[n] = remesh.add_vertex();
+  std::vector<std::vector<Remesh_vertex>> arc_samples(graph.number_of_arcs());
+  for(std::size_t a = 0; a < graph.number_of_arcs(); ++a) {
+    const Domain_side s = domain.side_of_dart(2 * a);
+    const std::size_t steps = domain.rectangle(s.rectangle).size[s.side % 2];
+    arc_samples[a].push_back(node_vertex[graph.arc(a).source_node]);
+    for(std::size_t t = 1; t < steps; ++t) arc_samples[a].push_back(remesh.add_vertex());
+    arc_samples[a].push_back(node_vertex[graph.arc(a).target_node]);
+  }
+  std::vector<std::vector<Remesh_vertex>> sample(domain.number_of_rectangles());
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-    const long w = long(domain.rectangle(r).size[0]), h = long(domain.rectangle(r).size[1]);
-    std::vector<double>& depth = grid_depth[r];
-    std::vector<Point_3>& position = grid_point[r];
-    depth.assign(std::size_t((w + 1) * (h + 1)), -std::numeric_limits<double>::infinity());
-    position.resize(depth.size());
-    auto try_triangle = [&](const Parametrized_triangle& t, const std::array<std::array<double, 2>, 3>& uv) {
-      const auto& a = uv[0];
-      const auto& b = uv[1];
-      const auto& c = uv[2];
-      const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-      if(!(area > 0)) return;
-      // Points a little outside still count, at the nearest point of the triangle, so that none
-      // is lost to rounding or to a fold of the parametrization; the deepest wins.
+    const Quad_domain::Rectangle& rect = domain.rectangle(r);
+    const long w = long(rect.size[0]), h = long(rect.size[1]);
+    auto on_side = [&](unsigned k, long t) {
+      const std::size_t dart = rect.darts[k];
+      const std::vector<Remesh_vertex>& s = arc_samples[dart / 2];
+      return Separatrix_graph<PolygonMesh>::is_forward_dart(dart) ? s[std::size_t(t)] : s[s.size() - 1 - std::size_t(t)];
+    };
+    std::vector<Remesh_vertex>& grid = sample[r];
+    grid.resize(std::size_t((w + 1) * (h + 1)));
+    for(long i = 0; i <= w; ++i)
+      for(long j = 0; j <= h; ++j) {
+        Remesh_vertex& v = grid[std::size_t(i * (h + 1) + j)];
+        if(j == 0) v = on_side(0, i);
+        else if(i == w) v = on_side(1, j);
+        else if(j == h) v = on_side(2, w - i);
+        else if(i == 0) v = on_side(3, h - j);
+        else v = remesh.add_vertex();
+      }
+  }
+
+  // Every sample on the surface: in the triangle of M where it lies deepest, each triangle
+  // seen in its interpolation domain from every rectangle of that domain.
+  const Interpolation_domains domains(domain);
+  std::vector<double> depth(remesh.number_of_vertices(), -std::numeric_limits<double>::infinity());
+  for(const Parametrized_triangle& t : parametrization.triangles) {
+    const std::array<Domain_point, 3> at{{parametrization.vertex_points[t.vertices[0]], parametrization.vertex_points[t.vertices[1]],
+                                          parametrization.vertex_points[t.vertices[2]]}};
+    const Laid_triangle l = domains.lay(at);
+    if(l.domain == Laid_triangle::none) continue;
+    const double area = 2 * l.signed_area();
+    if(!(area > 0)) continue;
+    const auto& a = l.uv[0];
+    const auto& b = l.uv[1];
+    const auto& c = l.uv[2];
+    const Interpolation_domain& chart = domains[l.domain];
+    for(std::size_t piece = 0; piece < chart.number_of_pieces(); ++piece) {
+      const std::size_t r = chart.piece(piece).rectangle;
+      const long w = long(domain.rectangle(r).size[0]), h = long(domain.rectangle(r).size[1]);
+      // The integer points of the rectangle near the triangle (a little outside still count,
+      // at the nearest point of the triangle, so that none is lost to rounding).
+      double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+      double hi[2] = {-lo[0], -lo[1]};
+      for(const auto& x : l.uv) {
+        const std::array<double, 2> q = chart.from_chart(piece, x);
+        for(int k = 0; k < 2; ++k) {
+          lo[k] = (std::min)(lo[k], q[k]);
+          hi[k] = (std::max)(hi[k], q[k]);
+        }
+      }
       const double margin = 0.5;
-      const long i0 = (std::max)(0L, long(std::ceil((std::min)({a[0], b[0], c[0]}) - margin)));
-      const long i1 = (std::min)(w, long(std::floor((std::max)({a[0], b[0], c[0]}) + margin)));
-      const long j0 = (std::max)(0L, long(std::ceil((std::min)({a[1], b[1], c[1]}) - margin)));
-      const long j1 = (std::min)(h, long(std::floor((std::max)({a[1], b[1], c[1]}) + margin)));
+      const long i0 = (std::max)(0L, long(std::ceil(lo[0] - margin))), i1 = (std::min)(w, long(std::floor(hi[0] + margin)));
+      const long j0 = (std::max)(0L, long(std::ceil(lo[1] - margin))), j1 = (std::min)(h, long(std::floor(hi[1] + margin)));
       for(long i = i0; i <= i1; ++i)
         for(long j = j0; j <= j1; ++j) {
-          const double x = double(i), y = double(j);
-          double l0 = ((b[0] - x) * (c[1] - y) - (b[1] - y) * (c[0] - x)) / area;
-          double l1 = ((c[0] - x) * (a[1] - y) - (c[1] - y) * (a[0] - x)) / area;
+          const std::array<double, 2> x = chart.to_chart(piece, double(i), double(j));
+          double l0 = ((b[0] - x[0]) * (c[1] - x[1]) - (b[1] - x[1]) * (c[0] - x[0])) / area;
+          double l1 = ((c[0] - x[0]) * (a[1] - x[1]) - (c[1] - x[1]) * (a[0] - x[0])) / area;
           double l2 = 1 - l0 - l1;
           const double d = (std::min)({l0, l1, l2});
-          const std::size_t k = std::size_t(i * (h + 1) + j);
-          if(d <= depth[k]) continue;
-          depth[k] = d;
+          const Remesh_vertex v = sample[r][std::size_t(i * (h + 1) + j)];
+          if(d <= depth[std::size_t(v)]) continue;
+          depth[std::size_t(v)] = d;
           if(d < 0) { // outside: the nearest point of the triangle, roughly
             l0 = (std::max)(0.0, l0);
             l1 = (std::max)(0.0, l1);
@@ -99,33 +139,14 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
             l2 /= sum;
           }
           const auto p0 = point_of(t.vertices[0]), p1 = point_of(t.vertices[1]), p2 = point_of(t.vertices[2]);
-          position[k] = Point_3(CGAL::ORIGIN + (l0 * (p0 - CGAL::ORIGIN) + l1 * (p1 - CGAL::ORIGIN) + l2 * (p2 - CGAL::ORIGIN)));
+          remesh.point(v) = Point_3(CGAL::ORIGIN + (l0 * (p0 - CGAL::ORIGIN) + l1 * (p1 - CGAL::ORIGIN) + l2 * (p2 - CGAL::ORIGIN)));
         }
-    };
-    for(const Parametrized_triangle& t : parametrization.triangles[r]) try_triangle(t, t.uv);
-    // Neighbours across a side, and theirs across one of their next sides (around the corners).
-    for(unsigned k = 0; k < 4; ++k) {
-      const Domain_side from = domain.glued({r, k});
-      for(const Parametrized_triangle& t : parametrization.triangles[from.rectangle]) {
-        std::array<std::array<double, 2>, 3> uv;
-        for(unsigned c = 0; c < 3; ++c) uv[c] = domain.across(from, t.uv[c][0], t.uv[c][1]);
-        try_triangle(t, uv);
-      }
-      for(unsigned turn : {1u, 3u}) {
-        const Domain_side further = domain.glued({from.rectangle, (from.side + turn) % 4});
-        if(further.rectangle == r) continue;
-        for(const Parametrized_triangle& t : parametrization.triangles[further.rectangle]) {
-          std::array<std::array<double, 2>, 3> uv;
-          for(unsigned c = 0; c < 3; ++c) {
-            const std::array<double, 2> q = domain.across(further, t.uv[c][0], t.uv[c][1]);
-            uv[c] = domain.across(from, q[0], q[1]);
-          }
-          try_triangle(t, uv);
-        }
-      }
     }
-    for(std::size_t k = 0; k < depth.size(); ++k)
-      if(depth[k] == -std::numeric_limits<double>::infinity()) {
+  }
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    const long h = long(domain.rectangle(r).size[1]);
+    for(std::size_t k = 0; k < sample[r].size(); ++k)
+      if(depth[std::size_t(sample[r][k])] == -std::numeric_limits<double>::infinity()) {
         std::ostringstream m;
         m << "remesh: the point (" << k / std::size_t(h + 1) << ", " << k % std::size_t(h + 1) << ") of rectangle " << r
           << " lies in no parametrized triangle";
@@ -133,49 +154,10 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
       }
   }
 
-  // Sides: the samples of each arc, made once, from the rectangle on the left of its forward
-  // dart, from its source to its target.
-  std::vector<std::vector<Remesh_vertex>> arc_samples(graph.number_of_arcs());
-  for(std::size_t a = 0; a < graph.number_of_arcs(); ++a) {
-    const Domain_side s = domain.side_of_dart(2 * a);
-    const long w = long(domain.rectangle(s.rectangle).size[0]), h = long(domain.rectangle(s.rectangle).size[1]);
-    const long steps = s.side % 2 == 0 ? w : h;
-    std::vector<Remesh_vertex>& samples = arc_samples[a];
-    samples.push_back(node_vertex[graph.arc(a).source_node]);
-    for(long t = 1; t < steps; ++t) {
-      long i = 0, j = 0;
-      switch(s.side) {
-      case 0: i = t; j = 0; break;
-      case 1: i = w; j = t; break;
-      case 2: i = w - t; j = h; break;
-      default: i = 0; j = h - t; break;
-      }
-      samples.push_back(remesh.add_vertex(grid_point[s.rectangle][std::size_t(i * (h + 1) + j)]));
-    }
-    samples.push_back(node_vertex[graph.arc(a).target_node]);
-  }
-
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
     const long w = long(rect.size[0]), h = long(rect.size[1]);
-    std::vector<Remesh_vertex> interior(std::size_t((std::max)(0L, w - 1) * (std::max)(0L, h - 1)));
-    for(long i = 1; i < w; ++i)
-      for(long j = 1; j < h; ++j)
-        interior[std::size_t((i - 1) * (h - 1) + (j - 1))] = remesh.add_vertex(grid_point[r][std::size_t(i * (h + 1) + j)]);
-
-    // The vertex at integer point (i, j) of the rectangle.
-    auto on_side = [&](unsigned k, long t) {
-      const std::size_t dart = rect.darts[k];
-      const std::vector<Remesh_vertex>& s = arc_samples[dart / 2];
-      return Separatrix_graph<PolygonMesh>::is_forward_dart(dart) ? s[std::size_t(t)] : s[s.size() - 1 - std::size_t(t)];
-    };
-    auto grid = [&](long i, long j) {
-      if(j == 0) return on_side(0, i);
-      if(i == w) return on_side(1, j);
-      if(j == h) return on_side(2, w - i);
-      if(i == 0) return on_side(3, h - j);
-      return interior[std::size_t((i - 1) * (h - 1) + (j - 1))];
-    };
+    auto grid = [&](long i, long j) { return sample[r][std::size_t(i * (h + 1) + j)]; };
     for(long i = 0; i < w; ++i)
       for(long j = 0; j < h; ++j) {
         const auto f = remesh.add_face(grid(i, j), grid(i + 1, j), grid(i + 1, j + 1), grid(i, j + 1));

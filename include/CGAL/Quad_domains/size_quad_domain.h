@@ -4,6 +4,7 @@
 #ifndef CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 
+#include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 #include <CGAL/Quad_domains/parameters.h>
@@ -12,6 +13,7 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -111,7 +113,7 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 /// \ingroup PkgQuadDomainsRef
 /// The length of each rectangle side of `domain` on the surface as `parametrization` maps it
 /// (`side_lengths[4 * rectangle + side]`): the rectangle's size along the side times the mean
-/// stretch along that direction of the triangles laid in the rectangle (weighted by their area
+/// stretch along that direction of the triangles mapped into the rectangle alone (weighted by their area
 /// in the domain). Sizing again from these (Sec. 4.6) follows the parametrization as the
 /// smoothing moved it, instead of the separatrices' staircases on the mesh.
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -126,28 +128,35 @@ std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Q
                                     get_const_property_map(CGAL::vertex_point, mesh));
   const auto by_index = graph.indices().vertices_by_index(mesh);
   std::vector<double> lengths(4 * domain.number_of_rectangles(), 0);
-  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-    double area = 0, stretch[2] = {0, 0};
-    for(const Parametrized_triangle& t : parametrization.triangles[r]) {
-      const auto& a = t.uv[0];
-      const auto& b = t.uv[1];
-      const auto& c = t.uv[2];
-      const double e[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
-      const double det = e[0][0] * e[1][1] - e[0][1] * e[1][0];
-      if(!(det > 0)) continue;
-      const auto p0 = get(vpm, by_index[t.vertices[0]]);
-      const auto d1 = get(vpm, by_index[t.vertices[1]]) - p0, d2 = get(vpm, by_index[t.vertices[2]]) - p0;
-      // J = [d1 d2] E^-1; its columns are the surface's images of the unit steps along u and v.
-      const double inv[2][2] = {{e[1][1] / det, -e[0][1] / det}, {-e[1][0] / det, e[0][0] / det}};
-      for(int axis = 0; axis < 2; ++axis) {
-        const auto column = inv[0][axis] * d1 + inv[1][axis] * d2;
-        stretch[axis] += 0.5 * det * std::sqrt(CGAL::to_double(column.squared_length()));
-      }
-      area += 0.5 * det;
+  // Only the triangles mapped into a single rectangle count (Sec. 4.6).
+  const Interpolation_domains domains(domain);
+  std::vector<double> area(domain.number_of_rectangles(), 0);
+  std::vector<std::array<double, 2>> stretch(domain.number_of_rectangles(), {{0, 0}});
+  for(const Parametrized_triangle& t : parametrization.triangles) {
+    const auto& points = parametrization.vertex_points;
+    const Laid_triangle l = domains.lay({{points[t.vertices[0]], points[t.vertices[1]], points[t.vertices[2]]}});
+    if(l.domain == Laid_triangle::none || domains[l.domain].kind() != Interpolation_domain::face) continue;
+    const std::size_t r = domains[l.domain].piece(0).rectangle;
+    const auto& a = l.uv[0];
+    const auto& b = l.uv[1];
+    const auto& c = l.uv[2];
+    const double e[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
+    const double det = e[0][0] * e[1][1] - e[0][1] * e[1][0];
+    if(!(det > 0)) continue;
+    const auto p0 = get(vpm, by_index[t.vertices[0]]);
+    const auto d1 = get(vpm, by_index[t.vertices[1]]) - p0, d2 = get(vpm, by_index[t.vertices[2]]) - p0;
+    // J = [d1 d2] E^-1; its columns are the surface's images of the unit steps along u and v.
+    const double inv[2][2] = {{e[1][1] / det, -e[0][1] / det}, {-e[1][0] / det, e[0][0] / det}};
+    for(int axis = 0; axis < 2; ++axis) {
+      const auto column = inv[0][axis] * d1 + inv[1][axis] * d2;
+      stretch[r][std::size_t(axis)] += 0.5 * det * std::sqrt(CGAL::to_double(column.squared_length()));
     }
+    area[r] += 0.5 * det;
+  }
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     for(unsigned k = 0; k < 4; ++k) {
       const double size = double(domain.rectangle(r).size[k % 2]);
-      lengths[4 * r + k] = area > 0 ? size * stretch[k % 2] / area : 0.0;
+      lengths[4 * r + k] = area[r] > 0 ? size * stretch[r][k % 2] / area[r] : 0.0;
     }
   }
   return lengths;

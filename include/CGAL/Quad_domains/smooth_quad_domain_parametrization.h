@@ -1,14 +1,17 @@
-// Global smoothing of the parametrization over the domain (Sec. 4.4). Every triangle of M is
-// laid in the frame of its patch's rectangle; a vertex kept in another rectangle (one on the
-// patch's border) reaches that frame by the gluing of the side between them, a rotation by
-// quarter turns plus a translation, which preserves the conformal (Dirichlet) energy. So the
-// energy of the whole parametrization is one quadratic form of the free positions, with the
-// vertices at the domain's corners fixed; passes step towards its minimum by a sparse solve,
-// each step shortened until no triangle flips, so the energy never increases. A vertex may end
-// beyond the sides of its rectangle: it is then moved into the rectangle where it lies.
+// Global smoothing of the parametrization over the domain (Sec. 4.4), in passes. Each pass
+// partitions the domain into interpolation domains (Vertex domains first, then Edge, then Face
+// for the rectangles left; those whose node or side lay on a domain's boundary for the most
+// passes in a row first). A vertex with an edge of M into another domain stays; the others
+// move inside their domain's chart and are mapped back, maybe into another rectangle. The
+// energy is the conformal energy of Hormann and Greiner (MIPS), the one the paper smooths
+// with; a move goes first towards the minimum of the Dirichlet energy (one sparse solve per
+// domain), then vertex by vertex down the conformal energy. Every move is shortened until it
+// folds no triangle and lowers the energy of the triangles laid in their interpolation
+// domains, so the total never increases.
 #ifndef CGAL_QUAD_DOMAINS_SMOOTH_QUAD_DOMAIN_PARAMETRIZATION_H
 #define CGAL_QUAD_DOMAINS_SMOOTH_QUAD_DOMAIN_PARAMETRIZATION_H
 
+#include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 
@@ -18,9 +21,11 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <vector>
 
@@ -31,321 +36,468 @@ namespace Quad_domains {
 /// What the smoothing did.
 struct Smoothing_statistics
 {
-  std::vector<double> energy;     ///< the Dirichlet energy before the first pass and after each pass
-  std::vector<double> step;       ///< per pass, the fraction of the step to the minimum taken (0: a vertex-by-vertex pass)
-  std::size_t flipped_before = 0; ///< triangles of negative area in the initial parametrization
-  std::size_t flipped_after = 0;  ///< and after smoothing
+  std::vector<double> energy; ///< the conformal energy (sum of area times (s1/s2 + s2/s1) / 2) before the first pass and after each pass
+  /// Per pass, how many Vertex, Edge and Face domains its partition had.
+  std::vector<std::array<std::size_t, 3>> partition;
+  std::vector<std::size_t> free_vertices; ///< per pass, the vertices free to move
+  std::size_t flipped_before = 0;         ///< triangles of negative area in the initial parametrization
+  std::size_t flipped_after = 0;          ///< and after smoothing
+  std::size_t unlaid = 0;                 ///< triangles whose corners share no interpolation domain (after smoothing)
   std::size_t moved_to_other_rectangle = 0; ///< vertices that ended in another rectangle
 };
 
 namespace internal {
 
-// p' = rotate(turns, p) + shift: how a point of one rectangle's frame is seen from a neighbour's.
-struct Rigid_map
+// The choice of the partitions (Sec. 4.4): per node and per pair of glued sides, how many
+// passes in a row it lay on the boundary of the interpolation domain that held it.
+class Domain_partitioner
 {
-  unsigned turns = 0;
-  std::array<double, 2> shift{{0, 0}};
-  std::array<double, 2> operator()(const std::array<double, 2>& p) const
-  {
-    const std::array<double, 2> r = Quad_domain::rotate(turns, p[0], p[1]);
-    return {r[0] + shift[0], r[1] + shift[1]};
-  }
-};
+public:
+  explicit Domain_partitioner(const Interpolation_domains& domains)
+    : domains_(domains), on_boundary_(domains.size(), 0)
+  {}
 
-// The map across side `s`, as a Rigid_map.
-inline Rigid_map rigid_across(const Quad_domain& d, Domain_side s)
-{
-  Rigid_map m;
-  m.turns = d.quarter_turns(s);
-  m.shift = d.across(s, 0, 0);
-  return m;
-}
+  // Per rectangle, the domain of the next pass's partition.
+  std::vector<std::size_t> next(std::size_t pass, std::array<std::size_t, 3>& kinds)
+  {
+    const Quad_domain& d = domains_.quad_domain();
+    std::vector<std::size_t> order(domains_.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    // Kind first (Vertex, Edge, Face), then the longest on a boundary, then a rotating order
+    // so that ties are broken differently from pass to pass.
+    auto rank = [&](std::size_t e) { return 2 - int(domains_[e].kind()); };
+    auto rotated = [&](std::size_t e) { return (e * 2654435761u + pass * 40503u) % 1000003u; };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if(rank(a) != rank(b)) return rank(a) < rank(b);
+      if(on_boundary_[a] != on_boundary_[b]) return on_boundary_[a] > on_boundary_[b];
+      return rotated(a) < rotated(b);
+    });
+    std::vector<std::size_t> of_rectangle(d.number_of_rectangles(), Interpolation_domains::none);
+    std::vector<char> chosen(domains_.size(), 0);
+    kinds = {{0, 0, 0}};
+    for(std::size_t e : order) {
+      const Interpolation_domain& domain = domains_[e];
+      if(!domain.is_injective()) continue;
+
+      bool free = true;
+      for(std::size_t i = 0; i < domain.number_of_pieces() && free; ++i)
+        free = of_rectangle[domain.piece(i).rectangle] == Interpolation_domains::none;
+      if(!free) continue;
+      for(std::size_t i = 0; i < domain.number_of_pieces(); ++i) of_rectangle[domain.piece(i).rectangle] = e;
+      chosen[e] = 1;
+      ++kinds[std::size_t(rank(e))];
+    }
+    // A node is inside only its own Vertex domain; the line between two glued sides inside its
+    // Edge domain and the Vertex domains of its two ends.
+    for(std::size_t e = 0; e < domains_.size(); ++e) {
+      const Interpolation_domain& domain = domains_[e];
+      if(domain.kind() == Interpolation_domain::face) continue;
+      bool inside = chosen[e] != 0;
+      if(domain.kind() == Interpolation_domain::edge) {
+        const Quad_domain::Rectangle& r = d.rectangle(domain.piece(0).rectangle);
+        const unsigned k = domain.piece(0).anchor;
+        inside = inside || chosen[domains_.vertex_domain(r.corners[k])] || chosen[domains_.vertex_domain(r.corners[(k + 1) % 4])];
+      }
+      on_boundary_[e] = inside ? 0 : on_boundary_[e] + 1;
+    }
+    return of_rectangle;
+  }
+
+private:
+  const Interpolation_domains& domains_;
+  std::vector<std::size_t> on_boundary_;
+};
 
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
 /// Smooths `parametrization` (from `parametrize_over_quad_domain()` on the same graph and
-/// domain) in `passes` passes at most, stopping earlier when a pass lowers the energy by less
-/// than `tolerance` times it. Updates its vertex points and triangles.
+/// domain) in `passes` passes at most, stopping earlier when three passes in a row lower the
+/// energy by less than `tolerance` times it each, on average. Updates its vertex points.
 /// \param np optional `vertex_point_map` of the mesh of `graph`
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
                                                         Quad_domain_parametrization& parametrization,
-                                                        std::size_t passes = 8, double tolerance = 1e-4,
+                                                        std::size_t passes = 50, double tolerance = 1e-4,
                                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef std::array<double, 2> P2;
   const PolygonMesh& mesh = graph.mesh();
-  const auto& index = graph.indices();
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, mesh));
-  const auto by_index = index.vertices_by_index(mesh);
+  const auto by_index = graph.indices().vertices_by_index(mesh);
   const std::size_t none = Quad_domain::none;
   std::vector<Domain_point>& points = parametrization.vertex_points;
+  const std::vector<Parametrized_triangle>& triangles = parametrization.triangles;
+  const Interpolation_domains domains(domain);
 
-  // Unknowns: every vertex that is not at a corner of the domain.
-  std::vector<std::size_t> unknown(points.size(), none);
-  std::size_t n = 0;
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(points[v].rectangle != none && graph.node_of_vertex(by_index[v]) == Separatrix_graph<PolygonMesh>::none)
-      unknown[v] = n++;
-
-  // Each triangle corner: its vertex's unknown seen through a rigid map, or a fixed point.
-  struct Corner
-  {
-    std::size_t unknown;    // none: fixed at `fixed`
-    internal::Rigid_map map; // from the vertex's rectangle into the triangle's
-    P2 fixed;
-  };
-  struct Triangle
-  {
-    std::size_t rectangle;
-    std::array<Corner, 3> corners;
-    std::array<double, 3> cot; // of the 3D angle at each corner
-  };
-  std::vector<Triangle> triangles;
-  // A vertex whose rectangle is not across a side from one of its triangles' (it can only be
-  // next to a corner) stays where it is: one look for them, then the triangles for good.
-  std::vector<std::size_t> unmatched;
-  for(int round = 0; round < 2; ++round) {
-  triangles.clear();
-  unmatched.clear();
-  for(std::size_t r = 0; r < parametrization.triangles.size(); ++r)
-    for(const Parametrized_triangle& t : parametrization.triangles[r]) {
-      Triangle tri;
-      tri.rectangle = r;
-      for(unsigned c = 0; c < 3; ++c) {
-        const std::size_t v = t.vertices[c];
-        Corner& k = tri.corners[c];
-        k.unknown = unknown[v];
-        k.fixed = t.uv[c];
-        if(k.unknown == none) continue;
-        const Domain_point& p = points[v];
-        const P2 at{p.u, p.v};
-        auto near = [&](const P2& q) { return std::abs(q[0] - t.uv[c][0]) + std::abs(q[1] - t.uv[c][1]) < 1e-6 * (1 + std::abs(q[0]) + std::abs(q[1])); };
-        bool found = p.rectangle == r && near(at);
-        for(unsigned s = 0; s < 4 && !found; ++s) {
-          const Domain_side from = domain.glued({r, s});
-          if(from.rectangle != p.rectangle) continue;
-          const internal::Rigid_map m = internal::rigid_across(domain, from);
-          if(near(m(at))) {
-            k.map = m;
-            found = true;
-          }
-        }
-        if(!found) unmatched.push_back(v);
-      }
-      std::array<typename boost::property_traits<decltype(vpm)>::value_type, 3> q;
-      for(unsigned c = 0; c < 3; ++c) q[c] = get(vpm, by_index[t.vertices[c]]);
-      for(unsigned c = 0; c < 3; ++c) {
-        const auto a = q[(c + 1) % 3] - q[c], b = q[(c + 2) % 3] - q[c];
-        const double cross = std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length()));
-        tri.cot[c] = cross > 0 ? CGAL::to_double(a * b) / cross : 0.0;
-      }
-      triangles.push_back(tri);
+  // The cotangents of the 3D angles: the Dirichlet energy of a triangle is
+  // sum over corners c of cot(c) |opposite edge in the chart|^2 / 4. And each triangle's area
+  // and the inverse of its edge vectors in a frame of its plane, for the Jacobian of the map.
+  std::vector<std::array<double, 3>> cot(triangles.size());
+  std::vector<double> area3(triangles.size(), 0);
+  std::vector<std::array<double, 4>> inverse_edges(triangles.size(), {{0, 0, 0, 0}});
+  std::vector<std::vector<std::size_t>> around(points.size()); // triangles of each vertex
+  std::vector<std::vector<std::size_t>> neighbours(points.size());
+  for(std::size_t t = 0; t < triangles.size(); ++t) {
+    std::array<typename boost::property_traits<decltype(vpm)>::value_type, 3> q;
+    for(unsigned c = 0; c < 3; ++c) q[c] = get(vpm, by_index[triangles[t].vertices[c]]);
+    for(unsigned c = 0; c < 3; ++c) {
+      const auto a = q[(c + 1) % 3] - q[c], b = q[(c + 2) % 3] - q[c];
+      const double cross = std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length()));
+      cot[t][c] = cross > 0 ? CGAL::to_double(a * b) / cross : 0.0;
+      const std::size_t v = triangles[t].vertices[c];
+      around[v].push_back(t);
+      neighbours[v].push_back(triangles[t].vertices[(c + 1) % 3]);
+      neighbours[v].push_back(triangles[t].vertices[(c + 2) % 3]);
     }
-  if(unmatched.empty()) break;
-  for(std::size_t v : unmatched) unknown[v] = none;
-  n = 0;
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(unknown[v] != none) unknown[v] = n++;
   }
-
-  std::vector<double> x(2 * n);
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(unknown[v] != none) {
-      x[2 * unknown[v]] = points[v].u;
-      x[2 * unknown[v] + 1] = points[v].v;
-    }
-  auto position = [&](const Corner& k, const std::vector<double>& at) -> P2 {
-    if(k.unknown == none) return k.fixed;
-    return k.map({at[2 * k.unknown], at[2 * k.unknown + 1]});
+  for(std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto p0 = get(vpm, by_index[triangles[t].vertices[0]]);
+    const auto e1 = get(vpm, by_index[triangles[t].vertices[1]]) - p0, e2 = get(vpm, by_index[triangles[t].vertices[2]]) - p0;
+    const double l1 = std::sqrt(CGAL::to_double(e1.squared_length()));
+    const double twice = std::sqrt(CGAL::to_double(CGAL::cross_product(e1, e2).squared_length()));
+    if(!(l1 > 0) || !(twice > 0)) continue; // a degenerate triangle of the input: no energy
+    const double x2 = CGAL::to_double(e1 * e2) / l1, y2 = twice / l1; // e1 = (l1, 0), e2 = (x2, y2)
+    area3[t] = 0.5 * twice;
+    const double det = l1 * y2;
+    inverse_edges[t] = {{y2 / det, -x2 / det, 0, l1 / det}}; // [e1 e2]^-1, row-major
+  }
+  for(auto& list : neighbours) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  auto lay = [&](std::size_t t) {
+    const auto& v = triangles[t].vertices;
+    return domains.lay({{points[v[0]], points[v[1]], points[v[2]]}});
   };
-  auto energy = [&](const std::vector<double>& at) {
+  // The conformal energy of Hormann and Greiner (MIPS): per triangle, its area times
+  // (s1 / s2 + s2 / s1) / 2 for the singular values of the map's Jacobian, 1 where the map is
+  // conformal. Invariant under the conformal power maps of the Vertex domains, so one measure
+  // for every chart. Folded or flat triangles count `barrier` (also the cap).
+  const double barrier = 1e4;
+  auto mips = [&](std::size_t t, const P2& a, const P2& b, const P2& c) {
+    const std::array<double, 4>& x = inverse_edges[t];
+    const double p[4] = {b[0] - a[0], c[0] - a[0], b[1] - a[1], c[1] - a[1]};
+    const double j[4] = {p[0] * x[0] + p[1] * x[2], p[0] * x[1] + p[1] * x[3], p[2] * x[0] + p[3] * x[2], p[2] * x[1] + p[3] * x[3]};
+    const double det = j[0] * j[3] - j[1] * j[2];
+    const double fro = j[0] * j[0] + j[1] * j[1] + j[2] * j[2] + j[3] * j[3];
+    const double e = det > 0 ? fro / (2 * det) : barrier;
+    return area3[t] * (std::isfinite(e) ? (std::min)(e, barrier) : barrier);
+  };
+  auto energy_of = [&](std::size_t t, const Laid_triangle& l) {
+    return l.domain == Laid_triangle::none ? 0.0 : mips(t, l.uv[0], l.uv[1], l.uv[2]);
+  };
+  std::vector<Laid_triangle> laid(triangles.size());
+  for(std::size_t t = 0; t < triangles.size(); ++t) laid[t] = lay(t);
+  auto total_energy = [&]() {
     double e = 0;
-    for(const Triangle& t : triangles)
-      for(unsigned c = 0; c < 3; ++c) {
-        const P2 a = position(t.corners[(c + 1) % 3], at), b = position(t.corners[(c + 2) % 3], at);
-        e += 0.5 * t.cot[c] * ((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]));
-      }
-    return 0.5 * e;
+    for(std::size_t t = 0; t < triangles.size(); ++t) e += energy_of(t, laid[t]);
+    return e;
   };
-  auto flipped = [&](const std::vector<double>& at) {
-    std::size_t f = 0;
-    for(const Triangle& t : triangles) {
-      const P2 a = position(t.corners[0], at), b = position(t.corners[1], at), c = position(t.corners[2], at);
-      f += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0 ? 1 : 0;
-    }
-    return f;
-  };
+  auto flipped = [&](const Laid_triangle& l) { return l.domain != Laid_triangle::none && l.signed_area() < 0; };
 
   Smoothing_statistics stats;
-  stats.flipped_before = flipped(x);
-  stats.energy.push_back(energy(x));
+  for(const Laid_triangle& l : laid) stats.flipped_before += flipped(l) ? 1 : 0;
+  stats.energy.push_back(total_energy());
+  std::vector<std::size_t> home(points.size());
+  for(std::size_t v = 0; v < points.size(); ++v) home[v] = points[v].rectangle;
 
-  // The minimum: the energy is sum over edges of w |p'_i - p'_j|^2 / 2 with p' = R x + t, so its
-  // gradient is linear in x; assemble H x = b once.
+  internal::Domain_partitioner partitioner(domains);
+  std::vector<std::size_t> local(points.size(), none);
   typedef Eigen::SparseMatrix<double> Matrix;
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(2 * n));
-  auto rotation = [](unsigned turns) {
-    const P2 cx = Quad_domain::rotate(turns, 1, 0), cy = Quad_domain::rotate(turns, 0, 1);
-    return std::array<double, 4>{cx[0], cy[0], cx[1], cy[1]}; // row-major 2x2
-  };
-  for(const Triangle& t : triangles)
-    for(unsigned c = 0; c < 3; ++c) {
-      // The edge opposite corner c, weighted by cot / 2 (the energy's 1/2 folded in).
-      const double w = 0.5 * t.cot[c];
-      const Corner& i = t.corners[(c + 1) % 3];
-      const Corner& j = t.corners[(c + 2) % 3];
-      for(int side = 0; side < 2; ++side) {
-        const Corner& a = side == 0 ? i : j;
-        const Corner& b = side == 0 ? j : i;
-        if(a.unknown == none) continue;
-        // d/dx_a of w |R_a x_a + t_a - p_b|^2 / 2 ... = w R_a^T (R_a x_a + t_a - p_b)
-        const std::array<double, 4> ra = rotation(a.map.turns);
-        for(int r = 0; r < 2; ++r)
-          entries.emplace_back(Eigen::Index(2 * a.unknown + r), Eigen::Index(2 * a.unknown + r), w);
-        P2 constant = a.map.shift;
-        if(b.unknown == none) {
-          constant[0] -= b.fixed[0];
-          constant[1] -= b.fixed[1];
-        } else {
-          const std::array<double, 4> rb = rotation(b.map.turns);
-          // - w R_a^T R_b x_b
-          for(int r = 0; r < 2; ++r)
-            for(int col = 0; col < 2; ++col) {
-              const double m = ra[0 * 2 + r] * rb[0 * 2 + col] + ra[1 * 2 + r] * rb[1 * 2 + col];
-              if(m != 0) entries.emplace_back(Eigen::Index(2 * a.unknown + r), Eigen::Index(2 * b.unknown + col), -w * m);
+  for(std::size_t pass = 0; pass < passes; ++pass) {
+    std::array<std::size_t, 3> kinds;
+    const std::vector<std::size_t> domain_of_rectangle = partitioner.next(pass, kinds);
+    auto domain_of = [&](std::size_t v) { return points[v].rectangle == none ? none : domain_of_rectangle[points[v].rectangle]; };
+    // Free: every neighbour in the same domain.
+    std::vector<std::vector<std::size_t>> free_of(domains.size());
+    std::size_t free_count = 0;
+    for(std::size_t v = 0; v < points.size(); ++v) {
+      const std::size_t e = domain_of(v);
+      if(e == none || neighbours[v].empty()) continue;
+      bool inside = true;
+      for(std::size_t w : neighbours[v]) inside = inside && domain_of(w) == e;
+      if(inside) {
+        free_of[e].push_back(v);
+        ++free_count;
+      }
+    }
+    for(std::size_t e = 0; e < domains.size(); ++e) {
+      std::vector<std::size_t>& free = free_of[e];
+      if(free.empty()) continue;
+      const Interpolation_domain& chart = domains[e];
+      auto in_chart = [&](std::size_t v) { return chart.contains(points[v].rectangle); };
+      auto chart_point = [&](std::size_t v) {
+        const Domain_point& p = points[v];
+        std::size_t piece = 0;
+        while(chart.piece(piece).rectangle != p.rectangle) ++piece; // injective: the only one
+        return chart.to_chart(piece, p.u, p.v);
+      };
+      auto centroid_in_chart = [&](std::size_t t) {
+        P2 c{{0, 0}};
+        for(std::size_t v : triangles[t].vertices) {
+          const P2 q = chart_point(v);
+          c[0] += q[0] / 3;
+          c[1] += q[1] / 3;
+        }
+        return c;
+      };
+      std::vector<std::size_t> touched; // the triangles of the free vertices
+      auto touch = [&]() {
+        touched.clear();
+        for(std::size_t v : free) touched.insert(touched.end(), around[v].begin(), around[v].end());
+        std::sort(touched.begin(), touched.end());
+        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      };
+      touch();
+      // A triangle torn in this chart (a corner that the chart shows twice, on a side glued to
+      // the chart's own border, and whose copy here is not the triangle's) holds its corners.
+      {
+        std::vector<char> hold(points.size(), 0);
+        bool torn = false;
+        for(std::size_t t : touched) {
+          const auto& tv = triangles[t].vertices;
+          const Laid_triangle here = domains.lay_in(e, {{points[tv[0]], points[tv[1]], points[tv[2]]}});
+          bool same = here.domain != Laid_triangle::none;
+          for(unsigned c = 0; c < 3 && same; ++c) {
+            const P2 q = chart_point(tv[c]);
+            same = std::abs(q[0] - here.uv[c][0]) + std::abs(q[1] - here.uv[c][1]) <= 1e-9 * (1 + std::abs(q[0]) + std::abs(q[1]));
+          }
+          if(same) continue;
+          torn = true;
+          for(std::size_t v : tv) hold[v] = 1;
+        }
+        if(torn) {
+          free.erase(std::remove_if(free.begin(), free.end(), [&](std::size_t v) { return hold[v] != 0; }), free.end());
+          if(free.empty()) continue;
+          touch();
+        }
+      }
+      // The energy, folds and unlaid triangles among those touched: as they are, and laid anew
+      // (into `trial`) from the points as they are now.
+      struct Tally
+      {
+        double energy = 0;
+        std::size_t flipped = 0, unlaid = 0;
+        void add(double e, bool f, bool u)
+        {
+          energy += e;
+          flipped += f ? 1 : 0;
+          unlaid += u ? 1 : 0;
+        }
+        bool no_worse_than(const Tally& o) const { return flipped <= o.flipped && unlaid <= o.unlaid && energy <= o.energy; }
+      };
+      std::vector<Laid_triangle> trial(touched.size());
+      auto tally_laid = [&]() {
+        Tally x;
+        for(std::size_t t : touched) x.add(energy_of(t, laid[t]), flipped(laid[t]), laid[t].domain == Laid_triangle::none);
+        return x;
+      };
+      auto tally_trial = [&]() {
+        Tally x;
+        for(std::size_t k = 0; k < touched.size(); ++k) {
+          trial[k] = lay(touched[k]);
+          x.add(energy_of(touched[k], trial[k]), flipped(trial[k]), trial[k].domain == Laid_triangle::none);
+        }
+        return x;
+      };
+      const Tally before = tally_laid();
+
+      // The minimum in the chart: one sparse system for both coordinates; vertices of triangles
+      // it folds are fixed in turn and the system solved again.
+      std::vector<P2> old_position(free.size()), target(free.size());
+      for(std::size_t i = 0; i < free.size(); ++i) old_position[i] = target[i] = chart_point(free[i]);
+      std::vector<char> held(free.size(), 0);
+      for(int round = 0; round < 4; ++round) {
+        std::size_t n = 0;
+        for(std::size_t i = 0; i < free.size(); ++i) local[free[i]] = held[i] ? none : n++;
+        if(n == 0) break;
+        std::vector<Eigen::Triplet<double>> entries;
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(n), 2);
+        for(std::size_t t : touched) {
+          // The chart's metric, frozen at the triangle where it is now.
+          const P2 at = centroid_in_chart(t);
+          const double scale = chart.metric(at);
+          for(unsigned c = 0; c < 3; ++c) {
+            const double w = 0.5 * cot[t][c] * scale;
+            const std::size_t a = triangles[t].vertices[(c + 1) % 3], b = triangles[t].vertices[(c + 2) % 3];
+            for(int side = 0; side < 2; ++side) {
+              const std::size_t i = side == 0 ? a : b, j = side == 0 ? b : a;
+              if(local[i] == none) continue;
+              entries.emplace_back(Eigen::Index(local[i]), Eigen::Index(local[i]), w);
+              if(local[j] != none) {
+                entries.emplace_back(Eigen::Index(local[i]), Eigen::Index(local[j]), -w);
+              } else {
+                const P2 q = chart_point(j);
+                rhs(Eigen::Index(local[i]), 0) += w * q[0];
+                rhs(Eigen::Index(local[i]), 1) += w * q[1];
+              }
             }
-          constant[0] -= b.map.shift[0];
-          constant[1] -= b.map.shift[1];
+          }
         }
-        for(int r = 0; r < 2; ++r)
-          rhs[Eigen::Index(2 * a.unknown + r)] -= w * (ra[0 * 2 + r] * constant[0] + ra[1 * 2 + r] * constant[1]);
-      }
-    }
-  std::vector<double> best(x);
-  Matrix h(Eigen::Index(2 * n), Eigen::Index(2 * n));
-  h.setFromTriplets(entries.begin(), entries.end());
-  if(n > 0) {
-    Eigen::SimplicialLDLT<Matrix> solver(h);
-    if(solver.info() != Eigen::Success) throw std::runtime_error("smoothing: the energy's system could not be factored");
-    const Eigen::VectorXd solution = solver.solve(rhs);
-    for(std::size_t i = 0; i < 2 * n; ++i) best[i] = solution[Eigen::Index(i)];
-  }
-
-  // First one step towards the minimum, halved until no more triangles are flipped than before;
-  // along that segment the (convex) energy only decreases. Then passes that move one vertex at
-  // a time to its best place given the others (the energy decreases at each), kept only where
-  // none of its triangles flips: what a single solve cannot reach without folding.
-  for(std::size_t pass = 0; pass < 1 && n > 0; ++pass) {
-    double alpha = 1;
-    std::vector<double> trial(x.size());
-    bool taken = false;
-    for(int halvings = 0; halvings < 12; ++halvings, alpha /= 2) {
-      for(std::size_t i = 0; i < x.size(); ++i) trial[i] = x[i] + alpha * (best[i] - x[i]);
-      if(flipped(trial) <= stats.flipped_before && energy(trial) <= stats.energy.back()) {
-        taken = true;
-        break;
-      }
-    }
-    if(!taken) break;
-    x.swap(trial);
-    stats.step.push_back(alpha);
-    stats.energy.push_back(energy(x));
-    if(alpha == 1 || stats.energy[stats.energy.size() - 2] - stats.energy.back() <= tolerance * stats.energy.back()) break;
-  }
-  std::vector<std::vector<std::size_t>> around(n); // triangles of each unknown
-  for(std::size_t t = 0; t < triangles.size(); ++t)
-    for(const Corner& k : triangles[t].corners)
-      if(k.unknown != none && (around[k.unknown].empty() || around[k.unknown].back() != t)) around[k.unknown].push_back(t);
-  auto positive = [&](std::size_t t, const std::vector<double>& at) {
-    const P2 a = position(triangles[t].corners[0], at), b = position(triangles[t].corners[1], at), c = position(triangles[t].corners[2], at);
-    return !((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0);
-  };
-  for(std::size_t pass = 0; pass < passes && n > 0; ++pass) {
-    const std::vector<double> before = x;
-    for(std::size_t a = 0; a < n; ++a) {
-      // Rows 2a, 2a + 1 of H x = b, solved for x_a (H is symmetric: read its columns).
-      double haa[2][2] = {{0, 0}, {0, 0}};
-      double r[2] = {rhs[Eigen::Index(2 * a)], rhs[Eigen::Index(2 * a + 1)]};
-      for(int row = 0; row < 2; ++row)
-        for(Matrix::InnerIterator it(h, Eigen::Index(2 * a + row)); it; ++it) {
-          const std::size_t col = std::size_t(it.row());
-          if(col / 2 == a) haa[row][col % 2] += it.value();
-          else r[row] -= it.value() * x[col];
+        Matrix h(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+        h.setFromTriplets(entries.begin(), entries.end());
+        Eigen::SimplicialLDLT<Matrix> solver(h);
+        if(solver.info() != Eigen::Success) break; // left as it is
+        const Eigen::MatrixXd x = solver.solve(rhs);
+        if(!x.allFinite()) break;
+        for(std::size_t i = 0; i < free.size(); ++i)
+          target[i] = local[free[i]] == none ? old_position[i]
+                                             : P2{{x(Eigen::Index(local[free[i]]), 0), x(Eigen::Index(local[free[i]]), 1)}};
+        // The triangles the minimum folds in the chart: their vertices held for the next round.
+        std::vector<P2> at(free.size());
+        bool folds = false;
+        for(std::size_t i = 0; i < free.size(); ++i) local[free[i]] = i;
+        for(std::size_t t : touched) {
+          std::array<P2, 3> p;
+          for(unsigned c = 0; c < 3; ++c) {
+            const std::size_t v = triangles[t].vertices[c];
+            p[c] = local[v] != none ? target[local[v]] : chart_point(v);
+          }
+          const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+          if(area < 0)
+            for(unsigned c = 0; c < 3; ++c) {
+              const std::size_t v = triangles[t].vertices[c];
+              if(local[v] != none && !held[local[v]]) {
+                held[local[v]] = 1;
+                folds = true;
+              }
+            }
         }
-      const double det = haa[0][0] * haa[1][1] - haa[0][1] * haa[1][0];
-      if(!(haa[0][0] > 0) || !(det > 0)) continue;
-      const double old_u = x[2 * a], old_v = x[2 * a + 1];
-      std::size_t bad_before = 0;
-      for(std::size_t t : around[a]) bad_before += positive(t, x) ? 0 : 1;
-      x[2 * a] = (haa[1][1] * r[0] - haa[0][1] * r[1]) / det;
-      x[2 * a + 1] = (haa[0][0] * r[1] - haa[1][0] * r[0]) / det;
-      std::size_t bad_after = 0;
-      for(std::size_t t : around[a]) bad_after += positive(t, x) ? 0 : 1;
-      if(bad_after > bad_before || (bad_after > 0 && bad_after == bad_before)) {
-        x[2 * a] = old_u;
-        x[2 * a + 1] = old_v;
+        for(std::size_t v : free) local[v] = none;
+        if(!folds) break;
       }
-    }
-    const double e = energy(x);
-    if(!(e <= stats.energy.back())) { // rounding only: each move lowers the energy
-      x = before;
-      break;
-    }
-    stats.step.push_back(0);
-    stats.energy.push_back(e);
-    if(stats.energy[stats.energy.size() - 2] - stats.energy.back() <= tolerance * stats.energy.back()) break;
-  }
-  stats.flipped_after = flipped(x);
+      for(std::size_t v : free) local[v] = none;
 
-  // Back into the parametrization: triangles in their rectangle's frame, then each vertex in the
-  // rectangle where it now lies (across the side it went beyond, as often as needed).
-  // A triangle whose centre went beyond its rectangle's sides is laid in the rectangle where
-  // the centre now is, so that each rectangle lists the triangles over it.
-  auto beyond_side = [&](std::size_t r, const P2& p) {
-    const auto& size = domain.rectangle(r).size;
-    const std::array<double, 4> beyond{-p[1], p[0] - double(size[0]), p[1] - double(size[1]), -p[0]};
-    unsigned side = 0;
-    for(unsigned k = 1; k < 4; ++k)
-      if(beyond[k] > beyond[side]) side = k;
-    return beyond[side] > 0 ? int(side) : -1;
-  };
-  std::vector<std::vector<Parametrized_triangle>> laid(parametrization.triangles.size());
-  std::size_t ti = 0;
-  for(std::size_t r = 0; r < parametrization.triangles.size(); ++r)
-    for(Parametrized_triangle t : parametrization.triangles[r]) {
-      for(unsigned c = 0; c < 3; ++c) t.uv[c] = position(triangles[ti].corners[c], x);
-      ++ti;
-      std::size_t at = r;
-      for(int steps = 0; steps < 4; ++steps) {
-        const P2 centre{(t.uv[0][0] + t.uv[1][0] + t.uv[2][0]) / 3, (t.uv[0][1] + t.uv[1][1] + t.uv[2][1]) / 3};
-        const int side = beyond_side(at, centre);
-        if(side < 0) break;
-        const Domain_side s{at, unsigned(side)};
-        for(unsigned c = 0; c < 3; ++c) t.uv[c] = domain.across(s, t.uv[c][0], t.uv[c][1]);
-        at = domain.glued(s).rectangle;
+      // Along the segment to the minimum, the longest step that folds nothing new and lowers
+      // the energy of the triangles laid where they now are.
+      std::vector<Domain_point> old_points(free.size());
+      for(std::size_t i = 0; i < free.size(); ++i) old_points[i] = points[free[i]];
+      bool taken = false;
+      double step = 1;
+      for(int halvings = 0; halvings < 10 && !taken; ++halvings, step /= 2) {
+        for(std::size_t i = 0; i < free.size(); ++i) {
+          const P2 y{{old_position[i][0] + step * (target[i][0] - old_position[i][0]),
+                      old_position[i][1] + step * (target[i][1] - old_position[i][1])}};
+          points[free[i]] = chart.from_chart(domain, y);
+        }
+        taken = tally_trial().no_worse_than(before);
       }
-      laid[at].push_back(t);
+      if(taken) {
+        for(std::size_t k = 0; k < touched.size(); ++k) laid[touched[k]] = trial[k];
+      } else {
+        for(std::size_t i = 0; i < free.size(); ++i) points[free[i]] = old_points[i];
+      }
+
+      // Then vertex by vertex, the conformal energy itself (not quadratic: a Newton step with
+      // finite differences, shortened until it lowers the energy of the vertex's triangles
+      // without folding one), which the linear solve only approaches.
+      for(std::size_t i = 0; i < free.size(); ++i) old_points[i] = points[free[i]];
+      std::vector<P2> position(free.size());
+      for(std::size_t i = 0; i < free.size(); ++i) local[free[i]] = i;
+      std::vector<char> movable(free.size(), 0);
+      for(std::size_t i = 0; i < free.size(); ++i) {
+        bool inside = in_chart(free[i]);
+        for(std::size_t w : neighbours[free[i]]) inside = inside && in_chart(w);
+        movable[i] = inside;
+        if(inside) position[i] = chart_point(free[i]);
+      }
+      auto corner_at = [&](std::size_t v) { return local[v] != none ? position[local[v]] : chart_point(v); };
+      bool moved = false;
+      for(int sweep = 0; sweep < 2; ++sweep)
+        for(std::size_t i = 0; i < free.size(); ++i) {
+          if(!movable[i]) continue;
+          const std::size_t v = free[i];
+          bool ring_inside = true;
+          for(std::size_t t : around[v])
+            for(std::size_t w : triangles[t].vertices) ring_inside = ring_inside && (local[w] == none || movable[local[w]]);
+          if(!ring_inside) continue;
+          auto ring = [&](const P2& x, bool& folded) {
+            const P2 keep = position[i];
+            position[i] = x;
+            double e = 0;
+            folded = false;
+            for(std::size_t t : around[v]) {
+              const auto& tv = triangles[t].vertices;
+              const P2 a = corner_at(tv[0]), b = corner_at(tv[1]), c = corner_at(tv[2]);
+              folded = folded || (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) <= 0;
+              e += mips(t, a, b, c);
+            }
+            position[i] = keep;
+            return e;
+          };
+          double reach = 0; // the ring's size in the chart, for the differences' step
+          for(std::size_t w : neighbours[v]) {
+            const P2 q = corner_at(w);
+            reach = (std::max)(reach, std::hypot(q[0] - position[i][0], q[1] - position[i][1]));
+          }
+          if(!(reach > 0)) continue;
+          bool folded_now = false;
+          const P2 x0 = position[i];
+          const double f0 = ring(x0, folded_now);
+          const double hstep = 1e-4 * reach;
+          bool f;
+          const double fx1 = ring({{x0[0] + hstep, x0[1]}}, f), fx0 = ring({{x0[0] - hstep, x0[1]}}, f);
+          const double fy1 = ring({{x0[0], x0[1] + hstep}}, f), fy0 = ring({{x0[0], x0[1] - hstep}}, f);
+          const double fxy = ring({{x0[0] + hstep, x0[1] + hstep}}, f);
+          const double g[2] = {(fx1 - fx0) / (2 * hstep), (fy1 - fy0) / (2 * hstep)};
+          const double hxx = (fx1 - 2 * f0 + fx0) / (hstep * hstep), hyy = (fy1 - 2 * f0 + fy0) / (hstep * hstep);
+          const double hxy = (fxy - fx1 - fy1 + f0) / (hstep * hstep);
+          const double det = hxx * hyy - hxy * hxy;
+          double d[2];
+          if(hxx > 0 && det > 0) {
+            d[0] = -(hyy * g[0] - hxy * g[1]) / det;
+            d[1] = -(hxx * g[1] - hxy * g[0]) / det;
+          } else { // not convex here: down the gradient, a tenth of the ring
+            const double norm = std::hypot(g[0], g[1]);
+            if(!(norm > 0)) continue;
+            d[0] = -0.1 * reach * g[0] / norm;
+            d[1] = -0.1 * reach * g[1] / norm;
+          }
+          const double length = std::hypot(d[0], d[1]);
+          if(!std::isfinite(length) || length == 0) continue;
+          if(length > 0.5 * reach) {
+            d[0] *= 0.5 * reach / length;
+            d[1] *= 0.5 * reach / length;
+          }
+          for(int halvings = 0; halvings < 8; ++halvings, d[0] /= 2, d[1] /= 2) {
+            const P2 x{{x0[0] + d[0], x0[1] + d[1]}};
+            bool folds = false;
+            const double e = ring(x, folds);
+            if(e < f0 && (!folds || folded_now)) {
+              position[i] = x;
+              moved = true;
+              break;
+            }
+          }
+        }
+      if(moved) {
+        for(std::size_t i = 0; i < free.size(); ++i)
+          if(movable[i]) points[free[i]] = chart.from_chart(domain, position[i]);
+        const Tally now = tally_laid();
+        if(tally_trial().no_worse_than(now)) {
+          for(std::size_t k = 0; k < touched.size(); ++k) laid[touched[k]] = trial[k];
+        } else {
+          for(std::size_t i = 0; i < free.size(); ++i) points[free[i]] = old_points[i];
+        }
+      }
+      for(std::size_t v : free) local[v] = none;
     }
-  parametrization.triangles.swap(laid);
-  for(std::size_t v = 0; v < points.size(); ++v) {
-    if(unknown[v] == none) continue;
-    Domain_point p{points[v].rectangle, x[2 * unknown[v]], x[2 * unknown[v] + 1]};
-    const std::size_t home = p.rectangle;
-    for(int steps = 0; steps < 4; ++steps) {
-      const int side = beyond_side(p.rectangle, {p.u, p.v}); // the side it is farthest beyond
-      if(side < 0) break;
-      const P2 q = domain.across({p.rectangle, unsigned(side)}, p.u, p.v);
-      p = Domain_point{domain.glued({p.rectangle, unsigned(side)}).rectangle, q[0], q[1]};
-    }
-    stats.moved_to_other_rectangle += p.rectangle != home ? 1 : 0;
-    points[v] = p;
+    stats.partition.push_back(kinds);
+    stats.free_vertices.push_back(free_count);
+    stats.energy.push_back(total_energy());
+    // Done when three passes in a row (three different partitions) gained little.
+    const std::size_t last = stats.energy.size() - 1;
+    if(last >= 3 && stats.energy[last - 3] - stats.energy[last] <= 3 * tolerance * stats.energy[last]) break;
   }
+  for(const Laid_triangle& l : laid) {
+    stats.flipped_after += flipped(l) ? 1 : 0;
+    stats.unlaid += l.domain == Laid_triangle::none ? 1 : 0;
+  }
+  for(std::size_t v = 0; v < points.size(); ++v) stats.moved_to_other_rectangle += points[v].rectangle != home[v] ? 1 : 0;
   return stats;
 }
 
