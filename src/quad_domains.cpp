@@ -72,7 +72,8 @@ const std::map<std::string, std::string> command_help = {
      "  Reads the quad mesh INPUT, checks it, extracts its graph of separatrices and prints:\n"
      "  vertices, faces, components, genus, singular nodes by valence, separatrices, their total\n"
      "  length in edges, crossings, patches, rectangular patches (disk, 4 corners, no singular\n"
-     "  vertex inside) and the floor S - 2c + 2g.\n"
+     "  vertex inside) and the floor S + A - 2c + 2g (A: the anchor node of each torus without\n"
+     "  singular vertices).\n"
      "  --json   print one JSON object instead of a table\n"},
     {"graph",
      "usage: quad_domains graph INPUT -o FILE.obj\n"
@@ -326,7 +327,7 @@ std::string stats_table(const Mesh& mesh, const Graph& g)
   row("crossings", std::to_string(g.number_of_crossings()));
   row("patches", std::to_string(g.number_of_patches()));
   row("rectangular patches", std::to_string(g.number_of_rectangular_patches()));
-  row("floor (S - 2c + 2g)", floor_text(g, "- (not closed)"));
+  row("floor (S + A - 2c + 2g)", floor_text(g, "- (not closed)"));
   return os.str();
 }
 

@@ -172,13 +172,21 @@ std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge
   auto straight = [&mesh](halfedge_descriptor h) { return mesh.next(mesh.opposite(mesh.next(h))); };
   auto left = [&mesh](halfedge_descriptor h) { return mesh.next(h); };
   auto right = [&mesh](halfedge_descriptor h) { return mesh.opposite(mesh.prev(mesh.opposite(h))); };
+  // Without any singular vertex, separatrices start and end at one anchor vertex.
+  bool plain = true;
+  for(auto v : mesh.vertices()) plain = plain && !irregular(v);
+  std::set<vertex_descriptor> anchors;
   std::vector<int> edge_use(mesh.number_of_edges(), 0);
   std::vector<std::vector<std::pair<std::size_t, bool>>> passages(mesh.number_of_vertices());
   for(std::size_t s = 0; s < chains.size(); ++s) {
     const auto& c = chains[s];
     const std::string name = "separatrix " + std::to_string(s);
     for(auto h : c) ++edge_use[mesh.edge(h)];
-    auto end_ok = [&](vertex_descriptor v) { return irregular(v) || mesh.is_border(v); };
+    auto end_ok = [&](vertex_descriptor v) {
+      if(irregular(v) || mesh.is_border(v)) return true;
+      anchors.insert(v);
+      return plain;
+    };
     if(!end_ok(mesh.source(c.front())) || !end_ok(mesh.target(c.back())))
       fail(name + " does not run from port to port (or to the boundary)");
     bool on_boundary = true;
@@ -207,6 +215,7 @@ std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge
     }
     if(transverse) fail(name + " ends with a transverse step (R4)");
   }
+  if(anchors.size() > 1) fail("separatrices end at " + std::to_string(anchors.size()) + " anchors");
   for(auto e : mesh.edges())
     if(edge_use[e] > 1) fail("edge " + std::to_string(std::size_t(e)) + " is used twice (R1)");
   for(auto v : mesh.vertices()) {

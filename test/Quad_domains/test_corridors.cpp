@@ -156,7 +156,7 @@ void expect_same_moves(const std::string& name, const Mesh& m)
             << " moves of the reference (" << c.beyond_paper << " continuations beyond the paper's wall nodes), "
             << c.missed << " missed (" << c.missed_in_corridor << " to a wall node), " << c.other_energy << " with another energy; " << c.reference_seconds << " s vs " << c.fast_seconds << " s; " << c.stopped_early << " searches stopped early, "
             << c.early_missed << " moves they should have found\n";
-  EXPECT_GT(c.moves, 0u);
+  if(QD::extract_separatrix_graph(m).number_of_singular_nodes() > 0) { EXPECT_GT(c.moves, 0u); } // a torus has none
   // Every move of the paper's corridors, and every closing move, with the reference's energy;
   // the reference may also reach ports beyond the corridor (DESIGN.md: an allowed superset).
   EXPECT_EQ(c.missed_in_corridor, 0u);

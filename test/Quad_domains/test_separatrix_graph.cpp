@@ -214,15 +214,21 @@ TEST(HelicalTorus, SeveralCollapsesKeepEuler)
   EXPECT_THROW(QD::make_helical_torus(24, 16, 5, {{3, 3}, {4, 4}}, m), std::invalid_argument);
 }
 
-TEST(HelicalTorus, RegularTorusHasNoSeparatrix)
+TEST(HelicalTorus, WithoutSingularitiesTheAnchorCutsItIntoRectangles)
 {
+  // No singular vertex: the first vertex is the anchor; its two grid loops (u and v, 4 ports)
+  // wind round the helical torus, crossing each other at 7 more vertices, into 8 rectangles.
   Mesh m;
   QD::make_helical_torus(12, 8, 3, {}, m);
   const Graph g = QD::extract_separatrix_graph(m);
-  EXPECT_EQ(g.number_of_separatrices(), 0u);
-  EXPECT_EQ(g.number_of_patches(), 1u);
-  EXPECT_EQ(g.number_of_rectangular_patches(), 0u); // a torus, not a disk
-  EXPECT_EQ(g.patch(0).euler_characteristic, 0);
+  EXPECT_EQ(g.number_of_singular_nodes(), 0u);
+  ASSERT_EQ(g.number_of_anchors(), 1u);
+  EXPECT_EQ(g.node_of_vertex(*m.vertices().begin()), 0u);
+  EXPECT_EQ(g.node(0).valence, 4u);
+  EXPECT_EQ(g.number_of_separatrices(), 2u);
+  EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
+  EXPECT_EQ(g.number_of_rectangular_patches(), g.number_of_patches());
+  EXPECT_EQ(check_graph(m, g), g.number_of_patches());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -303,14 +309,15 @@ TEST(SharedMeshes, TableOfSources)
     EXPECT_EQ(r.exit_code, 0) << r.err;
     for(const std::string& kv : {"\"genus\": " + std::to_string(e.genus), "\"singular_nodes\": " + std::to_string(e.singular),
                                 "\"crossings\": " + std::to_string(e.crossings), "\"patches\": " + std::to_string(e.patches),
-                                "\"rectangular_patches\": " + std::to_string(e.singular > 0 ? e.patches : 0)})
+                                "\"rectangular_patches\": " + std::to_string(e.patches)})
       EXPECT_NE(r.out.find(kv + ",\n"), std::string::npos) << kv << " in " << r.out;
     const std::size_t rectangles = check_graph(m, g);
-    if(e.singular > 0) {
-      EXPECT_EQ(rectangles, e.patches);
-      EXPECT_EQ(long(e.patches), long(e.crossings) + long(e.singular) - 2 + 2 * long(e.genus));
-      check_face_traversal(m, g);
-    }
+    // A mesh without singular vertices has its anchor, a node of valence 4 like a crossing.
+    const std::size_t anchors = g.number_of_nodes() - e.singular - e.crossings;
+    EXPECT_EQ(anchors, e.singular > 0 ? 0u : 1u);
+    EXPECT_EQ(rectangles, e.patches);
+    EXPECT_EQ(long(e.patches), long(e.crossings) + long(e.singular) + long(anchors) - 2 + 2 * long(e.genus));
+    if(anchors == 0) check_face_traversal(m, g); // an anchor's loops are self-loops, which boost's traversal does not take
   }
 }
 

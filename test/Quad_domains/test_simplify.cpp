@@ -128,9 +128,20 @@ TEST(Simplify, NothingToDoOnCleanLayouts)
   const auto st = simplify_checked(m, g);
   EXPECT_EQ(st.cycles, 0u);
   EXPECT_EQ(g.number_of_patches(), 6u);
-  QD::make_helical_torus(10, 8, 3, {}, m); // no singularity, no separatrix
+}
+
+TEST(Simplify, ATorusWithoutSingularitiesEndsAsOneRectangle)
+{
+  // No singularity: the anchor's grid loops wind round the helical torus and cross themselves
+  // 7 times; simplified, one rectangle is left, the floor S - 2 + 2g + anchors = 1.
+  Mesh m;
+  QD::make_helical_torus(10, 8, 3, {}, m);
   Graph t = QD::extract_separatrix_graph(m);
-  EXPECT_EQ(QD::simplify_separatrix_graph(t).moves, 0u);
+  EXPECT_EQ(t.number_of_crossings(), 7u);
+  simplify_checked(m, t);
+  EXPECT_EQ(t.number_of_patches(), 1u);
+  EXPECT_EQ(t.number_of_rectangular_patches(), 1u);
+  EXPECT_EQ(t.number_of_crossings(), 0u);
 }
 
 TEST(Simplify, BoundaryStaysAsItIs)

@@ -28,7 +28,8 @@ namespace Quad_domains {
 enum class Node_kind {
   singular, ///< an irregular vertex of the mesh (Sec. 3.8)
   crossing, ///< a regular vertex where two separatrix passages cross
-  boundary  ///< a regular boundary vertex where a separatrix ends, or the anchor of a boundary loop without nodes
+  boundary, ///< a regular boundary vertex where a separatrix ends, or the anchor of a boundary loop without nodes
+  anchor    ///< a regular interior vertex where separatrices start and end: the node of a closed component without singular vertices (a torus), cut open along its two grid loops
 };
 
 /// The graph of separatrices of a quad mesh.
@@ -163,6 +164,7 @@ public:
   bool is_singular(vertex_descriptor v) const { return irregular_[index_(v)] != 0; }
   std::size_t number_of_singular_nodes() const { return count_nodes(Node_kind::singular); }
   std::size_t number_of_crossings() const { return count_nodes(Node_kind::crossing); }
+  std::size_t number_of_anchors() const { return count_nodes(Node_kind::anchor); }
   /// Singular nodes by valence.
   std::map<std::size_t, std::size_t> singular_valences() const
   {
@@ -252,10 +254,10 @@ public:
   std::size_t number_of_components() const { return topology_.components; }
   std::size_t number_of_boundary_loops() const { return topology_.boundary_loops; }
   /// The fewest patches a layout with these singularities can have on a closed mesh:
-  /// S - 2c + 2g, from P = X + S - 2c + 2g.
+  /// S + A - 2c + 2g, from P = X + S + A - 2c + 2g (A anchors: one per torus without singularities).
   long patch_floor() const
   {
-    return long(number_of_singular_nodes()) - 2 * long(topology_.components) + 2 * topology_.genus;
+    return long(number_of_singular_nodes()) + long(number_of_anchors()) - 2 * long(topology_.components) + 2 * topology_.genus;
   }
 
 private:
@@ -349,8 +351,7 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
     } else if(passages[i] == 2) {
       kind = Node_kind::crossing;
     } else if(is_end[i]) {
-      CGAL_precondition_msg(bool(is_border(v, *mesh_)), "a separatrix ends at a regular interior vertex");
-      kind = Node_kind::boundary;
+      kind = is_border(v, *mesh_) ? Node_kind::boundary : Node_kind::anchor;
     } else {
       continue;
     }

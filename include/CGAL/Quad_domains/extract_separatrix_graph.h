@@ -41,7 +41,9 @@ trace_chain(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, co
 /// a boundary vertex of valence != 3). The separatrix of a port goes straight through regular
 /// vertices until it reaches a singular vertex or the boundary, where it ends. Boundary edges
 /// are separatrices too, split at every boundary node; a boundary loop without any node gets one
-/// at the first of its vertices.
+/// at the first of its vertices. A closed connected component without singular vertices (a torus
+/// of regular vertices) gets an anchor node at its first vertex, whose separatrices go round
+/// the grid lines back to it (`Node_kind::anchor`).
 ///
 /// \param mesh a quad mesh, checked with `check_quad_mesh()`
 /// \param np optional named parameters among:
@@ -71,6 +73,30 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
     for(halfedge_descriptor h : chain) used[index(h)] = used[index(opposite(h, mesh))] = 1;
     chains.push_back(std::move(chain));
   };
+
+  // A closed component without singular vertices (a torus) would be one patch that is no
+  // disk: its first vertex becomes a node, its anchor, whose four ports go round the component
+  // along the grid lines and come back to it, cutting it open into one rectangle.
+  {
+    std::vector<char> seen(index.vertex_bound(), 0);
+    for(auto v : vertices(mesh)) {
+      if(seen[index(v)] || halfedge(v, mesh) == GT::null_halfedge()) continue; // an isolated vertex: no component
+      std::vector<typename GT::vertex_descriptor> stack{v};
+      seen[index(v)] = 1;
+      bool plain = true;
+      while(!stack.empty()) {
+        const auto w = stack.back();
+        stack.pop_back();
+        plain = plain && !singular[index(w)] && !is_border(w, mesh);
+        for(halfedge_descriptor h : CGAL::halfedges_around_source(w, mesh))
+          if(!seen[index(target(h, mesh))]) {
+            seen[index(target(h, mesh))] = 1;
+            stack.push_back(target(h, mesh));
+          }
+      }
+      if(plain) singular[index(v)] = 1;
+    }
+  }
 
   // Interior separatrices, from every port that does not run along the boundary.
   const auto interior_stop = [&](typename GT::vertex_descriptor w) {

@@ -25,12 +25,12 @@ namespace CGAL {
 namespace Quad_domains {
 
 /// \ingroup PkgQuadDomainsRef
-/// Writes into `remesh` (cleared first) the quad mesh of `domain` at its integer sizes: one
+/// Writes into `remesh` (replaced) the quad mesh of `domain` at its integer sizes: one
 /// vertex per integer point of the domain, one quad per unit square of each rectangle, placed
 /// on the surface by `parametrization`. Its faces get a property `"f:rectangle"` (the
 /// rectangle they sample). A sample that falls in no triangle (next to a fold of the
 /// parametrization) takes the nearest point of the nearest one, within half a unit; throws
-/// `std::runtime_error` when there is none.
+/// `std::runtime_error` when there is none, leaving `remesh` as it was.
 /// \param np optional `vertex_point_map` of the mesh of `graph`
 template <class PolygonMesh, class Point_3, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
@@ -48,21 +48,21 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
   const auto by_index = index.vertices_by_index(mesh);
   auto point_of = [&](std::size_t vertex_index) { return get(vpm, by_index[vertex_index]); };
 
-  remesh.clear();
-  auto rectangle_of_face = remesh.template add_property_map<typename Remesh::Face_index, std::size_t>("f:rectangle", 0).first;
+  Remesh out; // `remesh` is written only when it is whole
+  auto rectangle_of_face = out.template add_property_map<typename Remesh::Face_index, std::size_t>("f:rectangle", 0).first;
 
   // The vertices first: one per node, one per integer point inside an arc (made from the
   // rectangle on the left of its forward dart, from its source to its target), one per integer
   // point inside a rectangle. `sample[r][i * (h + 1) + j]` is the vertex at (i, j) of rectangle
   // r, so a point on a side or at a corner is the same vertex from every rectangle there.
   std::vector<Remesh_vertex> node_vertex(graph.number_of_nodes());
-  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n) node_vertex[n] = remesh.add_vertex();
+  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n) node_vertex[n] = out.add_vertex();
   std::vector<std::vector<Remesh_vertex>> arc_samples(graph.number_of_arcs());
   for(std::size_t a = 0; a < graph.number_of_arcs(); ++a) {
     const Domain_side s = domain.side_of_dart(2 * a);
     const std::size_t steps = domain.rectangle(s.rectangle).size[s.side % 2];
     arc_samples[a].push_back(node_vertex[graph.arc(a).source_node]);
-    for(std::size_t t = 1; t < steps; ++t) arc_samples[a].push_back(remesh.add_vertex());
+    for(std::size_t t = 1; t < steps; ++t) arc_samples[a].push_back(out.add_vertex());
     arc_samples[a].push_back(node_vertex[graph.arc(a).target_node]);
   }
   std::vector<std::vector<Remesh_vertex>> sample(domain.number_of_rectangles());
@@ -83,14 +83,14 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
         else if(i == w) v = on_side(1, j);
         else if(j == h) v = on_side(2, w - i);
         else if(i == 0) v = on_side(3, h - j);
-        else v = remesh.add_vertex();
+        else v = out.add_vertex();
       }
   }
 
   // Every sample on the surface: in the triangle of M where it lies deepest, each triangle
   // seen in its interpolation domain from every rectangle of that domain.
   const Interpolation_domains domains(domain);
-  std::vector<double> depth(remesh.number_of_vertices(), -std::numeric_limits<double>::infinity());
+  std::vector<double> depth(out.number_of_vertices(), -std::numeric_limits<double>::infinity());
   for(const Parametrized_triangle& t : parametrization.triangles) {
     const std::array<Domain_point, 3> at{{parametrization.vertex_points[t.vertices[0]], parametrization.vertex_points[t.vertices[1]],
                                           parametrization.vertex_points[t.vertices[2]]}};
@@ -139,7 +139,7 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
             l2 /= sum;
           }
           const auto p0 = point_of(t.vertices[0]), p1 = point_of(t.vertices[1]), p2 = point_of(t.vertices[2]);
-          remesh.point(v) = Point_3(CGAL::ORIGIN + (l0 * (p0 - CGAL::ORIGIN) + l1 * (p1 - CGAL::ORIGIN) + l2 * (p2 - CGAL::ORIGIN)));
+          out.point(v) = Point_3(CGAL::ORIGIN + (l0 * (p0 - CGAL::ORIGIN) + l1 * (p1 - CGAL::ORIGIN) + l2 * (p2 - CGAL::ORIGIN)));
         }
     }
   }
@@ -160,7 +160,7 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
     auto grid = [&](long i, long j) { return sample[r][std::size_t(i * (h + 1) + j)]; };
     for(long i = 0; i < w; ++i)
       for(long j = 0; j < h; ++j) {
-        const auto f = remesh.add_face(grid(i, j), grid(i + 1, j), grid(i + 1, j + 1), grid(i, j + 1));
+        const auto f = out.add_face(grid(i, j), grid(i + 1, j), grid(i + 1, j + 1), grid(i, j + 1));
         if(f == Remesh::null_face()) {
           std::ostringstream m;
           m << "remesh: the quad (" << i << ", " << j << ") of rectangle " << r << " would make the remesh non-manifold";
@@ -169,6 +169,7 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
         rectangle_of_face[f] = r;
       }
   }
+  remesh = std::move(out);
 }
 
 } // namespace Quad_domains

@@ -211,27 +211,70 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
   for(std::size_t pass = 0; pass < passes; ++pass) {
     std::array<std::size_t, 3> kinds;
     const std::vector<std::size_t> domain_of_rectangle = partitioner.next(pass, kinds);
-    auto domain_of = [&](std::size_t v) { return points[v].rectangle == none ? none : domain_of_rectangle[points[v].rectangle]; };
-    // Free: every neighbour in the same domain.
+    // A vertex on a side is also in the rectangle glued there (and one at a corner in every
+    // rectangle around the node): it belongs to the domains of all of them. Free: every
+    // neighbour in one same domain, the first such of the vertex's.
+    auto on_border = [&](const Domain_point& p) {
+      const auto& size = domain.rectangle(p.rectangle).size;
+      const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
+      return !(p.u > eps && p.v > eps && p.u < double(size[0]) - eps && p.v < double(size[1]) - eps);
+    };
+    auto same_points = [&](std::size_t v) {
+      return on_border(points[v]) ? domains.equivalents(points[v]) : std::vector<Domain_point>{points[v]};
+    };
+    std::vector<std::array<std::size_t, 4>> member(points.size());
+    for(std::size_t v = 0; v < points.size(); ++v) {
+      member[v].fill(none);
+      if(points[v].rectangle == none) continue;
+      std::size_t k = 0;
+      for(const Domain_point& q : same_points(v)) {
+        const std::size_t e = domain_of_rectangle[q.rectangle];
+        if(k < 4 && std::find(member[v].begin(), member[v].begin() + std::ptrdiff_t(k), e) == member[v].begin() + std::ptrdiff_t(k)) member[v][k++] = e;
+      }
+    }
+    auto is_member = [&](std::size_t v, std::size_t e) { return std::find(member[v].begin(), member[v].end(), e) != member[v].end(); };
     std::vector<std::vector<std::size_t>> free_of(domains.size());
     std::size_t free_count = 0;
     for(std::size_t v = 0; v < points.size(); ++v) {
-      const std::size_t e = domain_of(v);
-      if(e == none || neighbours[v].empty()) continue;
-      bool inside = true;
-      for(std::size_t w : neighbours[v]) inside = inside && domain_of(w) == e;
-      if(inside) {
+      if(neighbours[v].empty()) continue;
+      for(std::size_t e : member[v]) {
+        if(e == none) break;
+        bool inside = true;
+        for(std::size_t w : neighbours[v]) inside = inside && is_member(w, e);
+        if(!inside) continue;
         free_of[e].push_back(v);
         ++free_count;
+        break;
       }
     }
     for(std::size_t e = 0; e < domains.size(); ++e) {
       std::vector<std::size_t>& free = free_of[e];
       if(free.empty()) continue;
       const Interpolation_domain& chart = domains[e];
-      auto in_chart = [&](std::size_t v) { return chart.contains(points[v].rectangle); };
+      // The vertex's point in a rectangle of the chart (itself, or the same point across a
+      // side), if any.
+      auto point_in_chart = [&](std::size_t v, Domain_point& q) {
+        if(chart.contains(points[v].rectangle)) {
+          q = points[v];
+          return true;
+        }
+        if(!on_border(points[v])) return false;
+        for(const Domain_point& x : domains.equivalents(points[v]))
+          if(chart.contains(x.rectangle)) {
+            q = x;
+            return true;
+          }
+        return false;
+      };
+      auto in_chart = [&](std::size_t v) {
+        Domain_point q;
+        return point_in_chart(v, q);
+      };
       auto chart_point = [&](std::size_t v) {
-        const Domain_point& p = points[v];
+        Domain_point p;
+        const bool found = point_in_chart(v, p);
+        CGAL_assertion(found);
+        (void)found;
         std::size_t piece = 0;
         while(chart.piece(piece).rectangle != p.rectangle) ++piece; // injective: the only one
         return chart.to_chart(piece, p.u, p.v);
