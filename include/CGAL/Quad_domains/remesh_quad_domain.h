@@ -91,13 +91,7 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
   // seen in its interpolation domain from every rectangle of that domain.
   const Interpolation_domains domains(domain);
   std::vector<double> depth(out.number_of_vertices(), -std::numeric_limits<double>::infinity());
-  for(const Parametrized_triangle& t : parametrization.triangles) {
-    const std::array<Domain_point, 3> at{{parametrization.vertex_points[t.vertices[0]], parametrization.vertex_points[t.vertices[1]],
-                                          parametrization.vertex_points[t.vertices[2]]}};
-    const Laid_triangle l = domains.lay(at);
-    if(l.domain == Laid_triangle::none) continue;
-    const double area = 2 * l.signed_area();
-    if(!(area > 0)) continue;
+  auto sample_triangle = [&](const Parametrized_triangle& t, const Laid_triangle& l, double area) {
     const auto& a = l.uv[0];
     const auto& b = l.uv[1];
     const auto& c = l.uv[2];
@@ -141,6 +135,30 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
           const auto p0 = point_of(t.vertices[0]), p1 = point_of(t.vertices[1]), p2 = point_of(t.vertices[2]);
           out.point(v) = Point_3(CGAL::ORIGIN + (l0 * (p0 - CGAL::ORIGIN) + l1 * (p1 - CGAL::ORIGIN) + l2 * (p2 - CGAL::ORIGIN)));
         }
+    }
+  };
+  for(const Parametrized_triangle& t : parametrization.triangles) {
+    const std::array<Domain_point, 3> at{{parametrization.vertex_points[t.vertices[0]], parametrization.vertex_points[t.vertices[1]],
+                                          parametrization.vertex_points[t.vertices[2]]}};
+    // In its interpolation domain, and also in the Vertex domain of every singular corner near
+    // its corners: there the triangles laid by the power map and those laid rigidly leave
+    // slivers between them, which the Vertex domain alone covers without gaps.
+    std::vector<Laid_triangle> layings{domains.lay(at)};
+    for(const Domain_point& p : at)
+      for(unsigned k = 0; k < 4; ++k) {
+        const std::size_t node = domain.rectangle(p.rectangle).corners[k];
+        if(domain.node_valence(node) == 4) continue;
+        const std::array<double, 2> corner = domain.corner_point(p.rectangle, k);
+        if(std::hypot(p.u - corner[0], p.v - corner[1]) > 2.0) continue; // two units: the samples around it
+        const std::size_t e = domains.vertex_domain(node);
+        bool known = false;
+        for(const Laid_triangle& x : layings) known = known || x.domain == e;
+        if(!known) layings.push_back(domains.lay_in(e, at));
+      }
+    for(const Laid_triangle& l : layings) {
+      if(l.domain == Laid_triangle::none) continue;
+      const double area = 2 * l.signed_area();
+      if(area > 0) sample_triangle(t, l, area);
     }
   }
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
