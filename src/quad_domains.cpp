@@ -280,7 +280,7 @@ std::string valences_json(const Graph& g)
   return os.str();
 }
 
-// S - 2c + 2g bounds the patches of closed meshes only: null (JSON) or "-" elsewhere.
+// S + A - 2c + 2g bounds the patches of closed meshes only: null (JSON) or "-" elsewhere.
 std::string floor_text(const Graph& g, const char* none)
 {
   return g.number_of_boundary_loops() == 0 ? std::to_string(g.patch_floor()) : std::string(none);
@@ -694,7 +694,7 @@ std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
   row("rectangular patches", std::to_string(r.before.rectangular_patches), std::to_string(r.after.rectangular_patches));
   row("energy", num(r.before.energy), num(r.after.energy));
   row("drift", num(r.before.drift), num(r.after.drift));
-  os << "  floor (S - 2c + 2g): " << floor_text(r.initial_graph, "- (not closed)") << ";  cycles " << r.simplification.cycles
+  os << "  floor (S + A - 2c + 2g): " << floor_text(r.initial_graph, "- (not closed)") << ";  cycles " << r.simplification.cycles
      << ", moves " << r.simplification.moves << ", rollbacks " << r.simplification.rollbacks
      << (r.simplification.budget_exhausted ? ", stopped by the budget" : "") << ";  " << std::fixed
      << std::setprecision(2) << r.extraction_seconds + r.simplification_seconds << " s\n";

@@ -43,7 +43,7 @@ int main(int argc, char** argv)
     break;
   }
 
-  // Euler's identity on a closed mesh: P = X + S - 2c + 2g.
+  // Euler's identity on a closed mesh: P = X + S + A - 2c + 2g (A: anchors of tori without singularities).
   const long expected = long(graph.number_of_crossings()) + graph.patch_floor();
   return long(graph.number_of_patches()) == expected ? 0 : 1;
 }
