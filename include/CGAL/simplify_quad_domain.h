@@ -145,8 +145,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   } else {
     double length = choose_parameter(get_parameter(np, Quad_domains::internal_np::target_edge_length), 0.0);
     if(!(length > 0)) {
-      const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                        get_const_property_map(CGAL::vertex_point, mesh));
+      const auto vpm = Quad_domains::internal::vertex_point_map(mesh, np);
       double total = 0;
       for(auto e : edges(mesh))
         total += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(e, mesh)), get(vpm, target(e, mesh)))));

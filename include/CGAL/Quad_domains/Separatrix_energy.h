@@ -55,10 +55,8 @@ public:
                     const NamedParameters& np)
     : mesh_(&mesh), index_(&index), k_(k)
   {
-    using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
-    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                      get_const_property_map(CGAL::vertex_point, mesh));
+    const auto vpm = internal::vertex_point_map(mesh, np);
     typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
     typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
     typedef typename Kernel::Vector_3 Vector;

@@ -3,6 +3,8 @@
 #ifndef CGAL_QUAD_DOMAINS_CHECK_QUAD_MESH_H
 #define CGAL_QUAD_DOMAINS_CHECK_QUAD_MESH_H
 
+#include <CGAL/Quad_domains/internal/Mesh_indices.h>
+
 #include <CGAL/basic.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -609,14 +611,11 @@ template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_n
 Input_report check_quad_mesh(const PolygonMesh& mesh,
                              const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
 
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
 
   internal::Flat_soup soup;
   soup.points.reserve(static_cast<std::size_t>(num_vertices(mesh)));

@@ -55,15 +55,12 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
                                                          const Quad_domain& domain,
                                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   typedef boost::graph_traits<PolygonMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef typename GT::face_descriptor face_descriptor;
   const PolygonMesh& mesh = graph.mesh();
   const auto& index = graph.indices();
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point_3;
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel Kernel;
   typedef typename Kernel::Point_2 Point_2;

@@ -37,14 +37,11 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
                         const Quad_domain_parametrization& parametrization, CGAL::Surface_mesh<Point_3>& remesh,
                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   typedef CGAL::Surface_mesh<Point_3> Remesh;
   typedef typename Remesh::Vertex_index Remesh_vertex;
   const PolygonMesh& mesh = graph.mesh();
   const auto& index = graph.indices();
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
   const auto by_index = index.vertices_by_index(mesh);
   auto point_of = [&](std::size_t vertex_index) { return get(vpm, by_index[vertex_index]); };
 

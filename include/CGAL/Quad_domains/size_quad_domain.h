@@ -96,11 +96,8 @@ template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_n
 std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separatrix_graph<PolygonMesh>& graph,
                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   const PolygonMesh& mesh = graph.mesh();
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
   std::vector<double> lengths(4 * domain.number_of_rectangles(), 0);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
     for(unsigned k = 0; k < 4; ++k)
@@ -121,11 +118,8 @@ std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Q
                                               const Separatrix_graph<PolygonMesh>& graph,
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   const PolygonMesh& mesh = graph.mesh();
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
   const auto by_index = graph.indices().vertices_by_index(mesh);
   std::vector<double> lengths(4 * domain.number_of_rectangles(), 0);
   // Only the triangles mapped into a single rectangle count (Sec. 4.6).

@@ -121,12 +121,9 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
                                                         std::size_t passes = 50, double tolerance = 1e-4,
                                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   typedef std::array<double, 2> P2;
   const PolygonMesh& mesh = graph.mesh();
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
   const auto by_index = graph.indices().vertices_by_index(mesh);
   const std::size_t none = Quad_domain::none;
   std::vector<Domain_point>& points = parametrization.vertex_points;

@@ -29,11 +29,8 @@ template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_n
 bool write_separatrices_OBJ(std::ostream& os, const Separatrix_graph<PolygonMesh>& graph,
                             const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   const PolygonMesh& mesh = graph.mesh();
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm = internal::vertex_point_map(mesh, np);
 
   // Vertices in index order, numbered without the gaps an index map may have.
   const auto& index = graph.indices();

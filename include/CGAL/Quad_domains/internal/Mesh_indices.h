@@ -7,6 +7,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
 #include <vector>
@@ -104,6 +106,14 @@ bool is_irregular(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v
   const std::size_t n = valence(v, mesh);
   if(n == 0) return false; // isolated vertex: not part of the surface
   return CGAL::is_border(v, mesh) ? n != 3 : n != 4;
+}
+
+// The `vertex_point_map` of `np`, or the mesh's own points.
+template <class PolygonMesh, class NamedParameters>
+auto vertex_point_map(const PolygonMesh& mesh, const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                            get_const_property_map(CGAL::vertex_point, mesh));
 }
 
 } // namespace internal
