@@ -96,9 +96,13 @@ const std::map<std::string, std::string> command_help = {
      "  The last three need every patch of the simplified graph to be a rectangle.\n"
      "  --edge-length L       target edge length of the remesh (default: the input's mean edge length)\n"
      "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
-     "  --features MODE       none, freeze (never delete separatrices on creases) or snap (default none)\n"
+     "  --features MODE       none (default), freeze or snap. freeze: separatrices on creases are never\n"
+     "                        deleted; snap: they may be (Sec. 3.7). With both, the smoothing pulls\n"
+     "                        every crease edge near a rectangle side and along it onto the side (Sec. 4.5)\n"
      "  --crease-angle DEG    creases are edges with a dihedral angle above DEG (default 30 with\n"
      "                        --features freeze or snap; creases are not computed otherwise)\n"
+     "  --snap-distance D     how far from a side (in quads of the remesh) a crease edge is pulled\n"
+     "                        onto it (default 1)\n"
      "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200)\n"
      "  --max-moves N         budget of moves for the whole run (default: none)\n"
      "  --time-limit S        budget of seconds for the simplification (default: none)\n"
@@ -461,6 +465,7 @@ struct Simplify_options
   QD::Opening_scan opening_scan = QD::Opening_scan::restart;
   unsigned threads = std::thread::hardware_concurrency() > 1 ? 2 : 1;
   double edge_length = 0; // 0: the input's mean
+  double snap_distance = 1;
   bool quiet = false;
 };
 
@@ -487,6 +492,8 @@ Simplify_options simplify_options(const Arguments& args)
   o.threads = unsigned(threads);
   o.edge_length = real_option(args, "--edge-length", 0);
   if(!args.value("--edge-length").empty() && !(o.edge_length > 0)) throw Bad_usage("--edge-length must be positive");
+  o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
+  if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
   o.quiet = args.flag("--quiet");
   return o;
 }
@@ -554,7 +561,8 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
   std::ostringstream os;
   os << std::setprecision(10) << "{\"vertices\": " << q.vertices << ", \"faces\": " << q.faces
      << ", \"irregular_vertices\": " << q.irregular_vertices << ", \"angle_deviation_deg\": " << q.angle_deviation_deg
-     << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads << "}";
+     << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads
+     << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
   return os.str();
 }
 
@@ -625,6 +633,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .opening_scan(o.opening_scan)
                       .number_of_threads(o.threads)
                       .target_edge_length(o.edge_length)
+                      .snapping_distance(o.snap_distance)
                       .progress(std::function<void(const QD::Cycle_report&)>(progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
   const double total = seconds_since(t0) + read_seconds;
@@ -766,7 +775,7 @@ int dispatch(int argc, char** argv)
   if(command == "graph") return run_graph(Arguments(argc, argv, 2, {"-o"}, {}));
   if(command == "simplify")
     return run_simplify(Arguments(argc, argv, 2,
-                                  {"-o", "--k", "--features", "--crease-angle", "--moves-per-cycle", "--max-moves",
+                                  {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-moves",
                                    "--time-limit", "--opening-scan", "--threads", "--edge-length"},
                                   {"--quiet"}));
   if(command == "generate")

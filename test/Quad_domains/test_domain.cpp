@@ -17,6 +17,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -410,14 +411,29 @@ struct Remesh_check
   double rms = 0, max = 0;
 };
 
-Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double edge_factor = 1.0)
+typedef Mesh::Edge_index edge_descriptor;
+typedef Mesh::Property_map<edge_descriptor, bool> Crease_map;
+
+// The pipeline's result on `m` at `edge_factor` times its mean edge length, with `creases`
+// (when given) handled as `features` says.
+QD::Quad_domain_result<Mesh> run_pipeline(const Mesh& m, double edge_factor, std::vector<QD::Domain_point>& points,
+                                          const Crease_map* creases = nullptr,
+                                          QD::Feature_handling features = QD::Feature_handling::snap)
+{
+  points.assign(m.number_of_vertices(), QD::Domain_point());
+  auto point_map = CGAL::make_property_map(points);
+  const auto np = QD::parameters::target_edge_length(edge_factor * mean_edge_length(m)).vertex_domain_point_map(point_map);
+  if(creases == nullptr) return CGAL::simplify_quad_domain(m, np);
+  return CGAL::simplify_quad_domain(m, np.feature_handling(features).edge_is_constrained_map(*creases));
+}
+
+Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double edge_factor = 1.0,
+                                 const Crease_map* creases = nullptr, QD::Feature_handling features = QD::Feature_handling::snap)
 {
   SCOPED_TRACE(name);
   Remesh_check c;
-  std::vector<QD::Domain_point> points(m.number_of_vertices());
-  auto point_map = CGAL::make_property_map(points);
-  auto r = CGAL::simplify_quad_domain(
-      m, QD::parameters::target_edge_length(edge_factor * mean_edge_length(m)).vertex_domain_point_map(point_map));
+  std::vector<QD::Domain_point> points;
+  auto r = run_pipeline(m, edge_factor, points, creases, features);
   EXPECT_TRUE(r.has_domain) << r.domain_error;
   if(!r.has_domain) return c;
   const Mesh& out = r.remesh;
@@ -497,6 +513,55 @@ TEST(Remesh, HalvingTheEdgeLengthQuadruplesTheQuads)
   EXPECT_LT(ratio, 6.0);
 }
 
+// Crease edges whose two vertices lie within 0.05 units of the border of their rectangles.
+std::size_t creases_on_sides(const Mesh& m, const Crease_map& creases, const QD::Quad_domain& d,
+                             const std::vector<QD::Domain_point>& points)
+{
+  auto border = [&](const QD::Domain_point& p) {
+    const auto& size = d.rectangle(p.rectangle).size;
+    return (std::min)({p.u, p.v, double(size[0]) - p.u, double(size[1]) - p.v});
+  };
+  std::size_t n = 0;
+  for(auto e : m.edges())
+    if(creases[e] && border(points[std::size_t(m.source(m.halfedge(e)))]) < 0.05 && border(points[std::size_t(m.target(m.halfedge(e)))]) < 0.05) ++n;
+  return n;
+}
+
+// Sec. 4.5: on the twisted cube the simplified graph keeps none of the cube's edges (its
+// separatrices wind around them); snapping pulls most of those creases back onto sides of the
+// domain, with the remesh nearer the surface for it, and keeps every property of the remesh.
+TEST(Remesh, SnappingPullsLostCreasesOntoSides)
+{
+  Mesh m;
+  QD::make_twisted_cube(16, 3, m);
+  Crease_map creases = m.add_property_map<edge_descriptor, bool>("e:crease", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60, creases);
+  std::size_t crease_edges = 0;
+  for(auto e : m.edges()) crease_edges += creases[e] ? 1 : 0;
+  ASSERT_GT(crease_edges, 100u);
+
+  std::vector<QD::Domain_point> points;
+  const auto plain = run_pipeline(m, 1.0, points);
+  ASSERT_TRUE(plain.has_domain);
+  const std::size_t before = creases_on_sides(m, creases, plain.domain, points);
+  EXPECT_EQ(plain.smoothing.snapped_edges, 0u);
+
+  const auto snapped = run_pipeline(m, 1.0, points, &creases);
+  ASSERT_TRUE(snapped.has_domain);
+  EXPECT_EQ(snapped.domain.number_of_rectangles(), plain.domain.number_of_rectangles()); // the same graph
+  const std::size_t after = creases_on_sides(m, creases, snapped.domain, points);
+  std::cout << "twisted cube: " << crease_edges << " crease edges, " << before << " on sides without snapping, " << after
+            << " with (" << snapped.smoothing.snapped_edges << " matched)\n";
+  EXPECT_LT(double(before), 0.1 * double(crease_edges));
+  EXPECT_GT(double(after), 0.7 * double(crease_edges));
+  EXPECT_GT(snapped.smoothing.snapped_edges, after / 2);
+
+  const Remesh_check without = expect_valid_remesh("twisted cube, creases not snapped", m);
+  const Remesh_check with = expect_valid_remesh("twisted cube, creases snapped", m, 1.0, &creases);
+  EXPECT_LT(with.max, without.max);
+  EXPECT_LT(with.rms, without.rms);
+}
+
 TEST(Remesh, ValidOnSharedMeshes)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
@@ -506,9 +571,19 @@ TEST(Remesh, ValidOnSharedMeshes)
     const std::string name = file.filename().string();
     const Remesh_check c = expect_valid_remesh(name, m);
     EXPECT_LE(c.rms, 0.005) << file;
-    // Open (issue 4): without crease snapping (Sec. 4.5) fandisk's coarse quads cut its sharp
-    // creases, 2.4 % of the diagonal away at most; the goal is 2 % there too.
+    // Open (issue 4): with default settings the pipeline knows no crease, and fandisk's quads
+    // cut its sharp creases, 2.4 % of the diagonal away at most; given its creases (below) it
+    // meets 2 %.
     EXPECT_LE(c.max, name == "fandisk_quad.off" ? 0.025 : 0.02) << file;
+    if(name == "fandisk_quad.off") {
+      Crease_map creases = m.add_property_map<edge_descriptor, bool>("e:crease", false).first;
+      CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30, creases);
+      const Remesh_check frozen = expect_valid_remesh(name + ", creases frozen", m, 1.0, &creases, QD::Feature_handling::freeze);
+      EXPECT_LE(frozen.rms, 0.005);
+      EXPECT_LE(frozen.max, 0.02);
+      EXPECT_LE(frozen.quality.angle_deviation_deg, 10.0);
+      EXPECT_GE(frozen.quality.edge_ratio, 0.60);
+    }
     // The paper's Table 1: 3.7 to 10.2 degrees, 0.60 to 0.70.
     EXPECT_LE(c.quality.angle_deviation_deg, 10.0) << file;
     EXPECT_GE(c.quality.edge_ratio, 0.60) << file;

@@ -13,6 +13,8 @@
 
 #include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/Quad_domain.h>
+#include <CGAL/Quad_domains/internal/Crease_snaps.h>
+#include <CGAL/Quad_domains/parameters.h>
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -44,6 +46,10 @@ struct Smoothing_statistics
   std::size_t flipped_after = 0;          ///< and after smoothing
   std::size_t unlaid = 0;                 ///< triangles whose corners share no interpolation domain (after smoothing)
   std::size_t moved_to_other_rectangle = 0; ///< vertices that ended in another rectangle
+  std::size_t snapped_edges = 0;    ///< crease edges matched to a side of the domain (Sec. 4.5)
+  std::size_t snapped_vertices = 0; ///< their vertices, pulled onto the sides' lines
+  /// After smoothing, the largest distance (in units of the domain) of a snapped vertex to its side.
+  double snap_residual = 0;
 };
 
 namespace internal {
@@ -114,7 +120,11 @@ private:
 /// Smooths `parametrization` (from `parametrize_over_quad_domain()` on the same graph and
 /// domain) in `passes` passes at most, stopping earlier when three passes in a row lower the
 /// energy by less than `tolerance` times it each, on average. Updates its vertex points.
-/// \param np optional `vertex_point_map` of the mesh of `graph`
+/// \param np optional `vertex_point_map` of the mesh of `graph`; and, for feature snapping
+///   (Sec. 4.5), `feature_handling` (`Feature_handling::snap` or `freeze`) with the creases in
+///   `edge_is_constrained_map`: every crease edge within `snapping_distance` (default 1 unit
+///   of the domain) of a side and along it is pulled onto the side's line; the energy then counts
+///   their squared distances too.
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
                                                         Quad_domain_parametrization& parametrization,
@@ -189,14 +199,59 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
   };
   std::vector<Laid_triangle> laid(triangles.size());
   for(std::size_t t = 0; t < triangles.size(); ++t) laid[t] = lay(t);
+  auto flipped = [&](const Laid_triangle& l) { return l.domain != Laid_triangle::none && l.signed_area() < 0; };
+
+
+  // Feature snapping (Sec. 4.5): the crease edges matched to sides, and each vertex's penalty.
+  internal::Crease_snaps snaps(domains);
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    typedef typename boost::graph_traits<PolygonMesh>::edge_descriptor edge_descriptor;
+    const Feature_handling features = choose_parameter(get_parameter(np, internal_np::feature_handling), Feature_handling::none);
+    const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                                      CGAL::Static_boolean_property_map<edge_descriptor, false>());
+    std::vector<internal::Crease_snaps::Crease_edge> creases;
+    if(features != Feature_handling::none)
+      for(edge_descriptor e : edges(mesh)) {
+        if(!get(ecm, e)) continue;
+        const auto a = source(e, mesh), b = target(e, mesh);
+        creases.push_back({graph.indices()(a), graph.indices()(b)});
+      }
+    if(!creases.empty()) {
+      std::vector<internal::Crease_snaps::Vertex_scale> scale(points.size());
+      std::vector<std::size_t> edges_at(points.size(), 0);
+      for(std::size_t t = 0; t < triangles.size(); ++t) {
+        const auto& tv = triangles[t].vertices;
+        for(unsigned c = 0; c < 3; ++c) {
+          scale[tv[c]].area += area3[t] / 3;
+          if(laid[t].domain == Laid_triangle::none) continue;
+          const P2 &x = laid[t].uv[c], &y = laid[t].uv[(c + 1) % 3];
+          const double in_domain = std::hypot(x[0] - y[0], x[1] - y[1]);
+          const double on_surface = std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, by_index[tv[c]]), get(vpm, by_index[tv[(c + 1) % 3]]))));
+          for(std::size_t v : {tv[c], tv[(c + 1) % 3]}) {
+            scale[v].length += in_domain;
+            scale[v].length3 += on_surface;
+            ++edges_at[v];
+          }
+        }
+      }
+      for(std::size_t v = 0; v < points.size(); ++v)
+        if(edges_at[v] > 0) scale[v].length /= double(edges_at[v]), scale[v].length3 /= double(edges_at[v]);
+      snaps.assign(creases, points, scale, choose_parameter(get_parameter(np, internal_np::snapping_distance), 1.0));
+    }
+  }
+  std::vector<double> pulled(points.size(), 0); // each vertex's snapping penalty where it is
+  for(std::size_t v = 0; v < points.size(); ++v) pulled[v] = snaps.penalty(v, points[v]);
   auto total_energy = [&]() {
-    double e = 0;
+    double e = std::accumulate(pulled.begin(), pulled.end(), 0.0);
     for(std::size_t t = 0; t < triangles.size(); ++t) e += energy_of(t, laid[t]);
     return e;
   };
-  auto flipped = [&](const Laid_triangle& l) { return l.domain != Laid_triangle::none && l.signed_area() < 0; };
 
   Smoothing_statistics stats;
+  stats.snapped_edges = snaps.number_of_edges();
+  stats.snapped_vertices = snaps.number_of_vertices();
   for(const Laid_triangle& l : laid) stats.flipped_before += flipped(l) ? 1 : 0;
   stats.energy.push_back(total_energy());
   std::vector<std::size_t> home(points.size());
@@ -331,9 +386,11 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
         bool no_worse_than(const Tally& o) const { return flipped <= o.flipped && unlaid <= o.unlaid && energy <= o.energy; }
       };
       std::vector<Laid_triangle> trial(touched.size());
+      std::vector<double> trial_pulled(free.size(), 0);
       auto tally_laid = [&]() {
         Tally x;
         for(std::size_t t : touched) x.add(energy_of(t, laid[t]), flipped(laid[t]), laid[t].domain == Laid_triangle::none);
+        for(std::size_t v : free) x.energy += pulled[v];
         return x;
       };
       auto tally_trial = [&]() {
@@ -342,7 +399,12 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
           trial[k] = lay(touched[k]);
           x.add(energy_of(touched[k], trial[k]), flipped(trial[k]), trial[k].domain == Laid_triangle::none);
         }
+        for(std::size_t i = 0; i < free.size(); ++i) x.energy += trial_pulled[i] = snaps.penalty(free[i], points[free[i]]);
         return x;
+      };
+      auto keep_trial = [&]() {
+        for(std::size_t k = 0; k < touched.size(); ++k) laid[touched[k]] = trial[k];
+        for(std::size_t i = 0; i < free.size(); ++i) pulled[free[i]] = trial_pulled[i];
       };
       const Tally before = tally_laid();
 
@@ -378,12 +440,35 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
             }
           }
         }
-        Matrix h(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-        h.setFromTriplets(entries.begin(), entries.end());
-        Eigen::SimplicialLDLT<Matrix> solver(h);
-        if(solver.info() != Eigen::Success) break; // left as it is
-        const Eigen::MatrixXd x = solver.solve(rhs);
-        if(!x.allFinite()) break;
+        // Snapped vertices: their sides' lines where they are straight lines of the chart, a
+        // quadratic pull on one coordinate each; the two coordinates then solved apart.
+        std::array<std::vector<Eigen::Triplet<double>>, 2> pulls;
+        for(std::size_t i = 0; i < free.size(); ++i) {
+          const std::size_t v = free[i];
+          if(local[v] == none || !snaps.has(v)) continue;
+          for(unsigned k = 0; k < snaps.number_of_sides(v); ++k) {
+            unsigned j;
+            double value;
+            if(!snaps.axis_line(chart, snaps.sides(v)[k], j, value)) continue;
+            pulls[j].emplace_back(Eigen::Index(local[v]), Eigen::Index(local[v]), snaps.solve_weight(v));
+            rhs(Eigen::Index(local[v]), Eigen::Index(j)) += snaps.solve_weight(v) * value;
+          }
+        }
+        Eigen::MatrixXd x(Eigen::Index(n), 2);
+        bool solved = true;
+        for(unsigned j = 0; j < 2 && solved; ++j) {
+          if(j == 1 && pulls[0].empty() && pulls[1].empty()) break; // one solve for both
+          std::vector<Eigen::Triplet<double>> all = entries;
+          all.insert(all.end(), pulls[j].begin(), pulls[j].end());
+          Matrix h(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+          h.setFromTriplets(all.begin(), all.end());
+          Eigen::SimplicialLDLT<Matrix> solver(h);
+          solved = solver.info() == Eigen::Success;
+          if(!solved) break;
+          if(pulls[0].empty() && pulls[1].empty()) x = solver.solve(rhs);
+          else x.col(Eigen::Index(j)) = solver.solve(rhs.col(Eigen::Index(j)));
+        }
+        if(!solved || !x.allFinite()) break; // left as it is
         for(std::size_t i = 0; i < free.size(); ++i)
           target[i] = local[free[i]] == none ? old_position[i]
                                              : P2{{x(Eigen::Index(local[free[i]]), 0), x(Eigen::Index(local[free[i]]), 1)}};
@@ -427,7 +512,7 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
         taken = tally_trial().no_worse_than(before);
       }
       if(taken) {
-        for(std::size_t k = 0; k < touched.size(); ++k) laid[touched[k]] = trial[k];
+        keep_trial();
       } else {
         for(std::size_t i = 0; i < free.size(); ++i) points[free[i]] = old_points[i];
       }
@@ -467,7 +552,7 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
               e += mips(t, a, b, c);
             }
             position[i] = keep;
-            return e;
+            return e + (snaps.has(v) ? snaps.penalty(v, chart.from_chart(domain, x)) : 0.0);
           };
           double reach = 0; // the ring's size in the chart, for the differences' step
           for(std::size_t w : neighbours[v]) {
@@ -519,7 +604,7 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
           if(movable[i]) points[free[i]] = chart.from_chart(domain, position[i]);
         const Tally now = tally_laid();
         if(tally_trial().no_worse_than(now)) {
-          for(std::size_t k = 0; k < touched.size(); ++k) laid[touched[k]] = trial[k];
+          keep_trial();
         } else {
           for(std::size_t i = 0; i < free.size(); ++i) points[free[i]] = old_points[i];
         }
@@ -537,7 +622,10 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
     stats.flipped_after += flipped(l) ? 1 : 0;
     stats.unlaid += l.domain == Laid_triangle::none ? 1 : 0;
   }
-  for(std::size_t v = 0; v < points.size(); ++v) stats.moved_to_other_rectangle += points[v].rectangle != home[v] ? 1 : 0;
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    stats.moved_to_other_rectangle += points[v].rectangle != home[v] ? 1 : 0;
+    stats.snap_residual = (std::max)(stats.snap_residual, snaps.residual(v, points[v]));
+  }
   return stats;
 }
 
