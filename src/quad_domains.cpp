@@ -550,7 +550,7 @@ std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
   std::ostringstream os;
   os << std::setprecision(10) << "{\"built\": true, \"rectangles\": " << r.domain.number_of_rectangles()
      << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
-     << ", \"rounding_error\": " << r.sizing.rounding_error << "}";
+     << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread << "}";
   return os.str();
 }
 

@@ -136,6 +136,16 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
       count[d.side_class({r, k})] += 1;
     }
   for(std::size_t c = 0; c < sum.size(); ++c) EXPECT_NEAR(s.class_lengths[c], sum[c] / count[c], 1e-9 * (1 + sum[c]));
+  // The spread of a class bounds the ratio of any two of its sides, and one pair reaches it.
+  ASSERT_EQ(s.class_spreads.size(), d.number_of_side_classes());
+  std::vector<double> ratio(d.number_of_side_classes(), 1);
+  for(std::size_t i = 0; i < lengths.size(); ++i)
+    for(std::size_t j = 0; j < lengths.size(); ++j) {
+      const std::size_t c = d.side_class({i / 4, unsigned(i % 4)});
+      if(c == d.side_class({j / 4, unsigned(j % 4)}) && lengths[j] > 0) ratio[c] = (std::max)(ratio[c], lengths[i] / lengths[j]);
+    }
+  for(std::size_t c = 0; c < ratio.size(); ++c) EXPECT_NEAR(s.class_spreads[c], ratio[c], 1e-9 * ratio[c]);
+  EXPECT_DOUBLE_EQ(s.largest_class_spread, *std::max_element(ratio.begin(), ratio.end()));
   for(double w : {w_min, w_max}) {
     QD::Quad_domain copy = d;
     const QD::Domain_sizing at = QD::size_quad_domain(copy, lengths, w, w, 1);
@@ -147,7 +157,8 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
   for(std::size_t r = 0; r < d.number_of_rectangles(); ++r)
     for(unsigned k = 0; k < 4; ++k) sized += double(d.rectangle(r).size[k % 2]);
   std::cout << name << ": " << d.number_of_rectangles() << " rectangles, " << d.number_of_side_classes()
-            << " side classes, w = " << s.scale << ", rounding error " << s.rounding_error << "\n";
+            << " side classes (lengths within a class up to " << s.largest_class_spread << " times apart), w = " << s.scale
+            << ", rounding error " << s.rounding_error << "\n";
   EXPECT_GT(sized, 0.5 * total / edge_length);
   EXPECT_LT(sized, 2.0 * total / edge_length + 4.0 * double(d.number_of_rectangles()));
 }

@@ -31,6 +31,11 @@ struct Domain_sizing
   double rounding_error = 0;        ///< mean over sides of ((size - w * length) / (w * length))^2
   std::vector<double> class_lengths; ///< least-squares length of each side class
   std::vector<std::size_t> class_sizes; ///< the integer size of each side class
+  /// Per side class, its longest side's length over its shortest's: how far the layout ties
+  /// together lengths that differ on the surface, which no sizing can satisfy (infinite when a
+  /// side has length 0).
+  std::vector<double> class_spreads;
+  double largest_class_spread = 1; ///< the largest of them
 };
 
 /// \ingroup PkgQuadDomainsRef
@@ -48,14 +53,22 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
   const std::size_t n = domain.number_of_side_classes();
   Domain_sizing s;
   s.class_lengths.assign(n, 0);
-  std::vector<double> members(n, 0);
+  std::vector<double> members(n, 0), shortest(n, std::numeric_limits<double>::infinity()), longest(n, 0);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
     for(unsigned k = 0; k < 4; ++k) {
       const std::size_t c = domain.side_class({r, k});
-      s.class_lengths[c] += side_lengths[4 * r + k];
+      const double length = side_lengths[4 * r + k];
+      s.class_lengths[c] += length;
       members[c] += 1;
+      shortest[c] = (std::min)(shortest[c], length);
+      longest[c] = (std::max)(longest[c], length);
     }
-  for(std::size_t c = 0; c < n; ++c) s.class_lengths[c] /= members[c];
+  s.class_spreads.assign(n, 1);
+  for(std::size_t c = 0; c < n; ++c) {
+    s.class_lengths[c] /= members[c];
+    s.class_spreads[c] = shortest[c] > 0 ? longest[c] / shortest[c] : std::numeric_limits<double>::infinity();
+    s.largest_class_spread = (std::max)(s.largest_class_spread, s.class_spreads[c]);
+  }
 
   auto size_at = [&](double w, std::size_t c) {
     return (std::max)(std::size_t(1), std::size_t(std::llround(w * s.class_lengths[c])));
