@@ -722,6 +722,13 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
      << q.irregular_vertices << " irregular vertices, " << std::fixed << std::setprecision(2) << q.angle_deviation_deg
      << " deg from right angles, edge ratio " << std::setprecision(3) << q.edge_ratio << ", " << q.folded_quads
      << " folded; " << std::setprecision(2) << r.domain_seconds + r.parametrization_seconds + r.remesh_seconds << " s\n";
+  // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
+  os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
+     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";
+  if(r.smoothing.snapped_edges > 0)
+    os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)
+       << r.smoothing.snap_residual << " quads";
+  os << '\n';
   return os.str();
 }
 

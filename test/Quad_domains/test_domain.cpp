@@ -142,7 +142,7 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
   for(std::size_t i = 0; i < lengths.size(); ++i)
     for(std::size_t j = 0; j < lengths.size(); ++j) {
       const std::size_t c = d.side_class({i / 4, unsigned(i % 4)});
-      if(c == d.side_class({j / 4, unsigned(j % 4)}) && lengths[j] > 0) ratio[c] = (std::max)(ratio[c], lengths[i] / lengths[j]);
+      if(c == d.side_class({j / 4, unsigned(j % 4)}) && lengths[j] > 0 && lengths[i] > 0) ratio[c] = (std::max)(ratio[c], lengths[i] / lengths[j]);
     }
   for(std::size_t c = 0; c < ratio.size(); ++c) EXPECT_NEAR(s.class_spreads[c], ratio[c], 1e-9 * ratio[c]);
   EXPECT_DOUBLE_EQ(s.largest_class_spread, *std::max_element(ratio.begin(), ratio.end()));

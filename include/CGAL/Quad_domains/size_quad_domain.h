@@ -31,9 +31,9 @@ struct Domain_sizing
   double rounding_error = 0;        ///< mean over sides of ((size - w * length) / (w * length))^2
   std::vector<double> class_lengths; ///< least-squares length of each side class
   std::vector<std::size_t> class_sizes; ///< the integer size of each side class
-  /// Per side class, its longest side's length over its shortest's: how far the layout ties
-  /// together lengths that differ on the surface, which no sizing can satisfy (infinite when a
-  /// side has length 0).
+  /// Per side class, its longest side's length over its shortest's (sides of length 0, not
+  /// measured, left out): how far the layout ties together lengths that differ on the surface,
+  /// which no sizing can satisfy.
   std::vector<double> class_spreads;
   double largest_class_spread = 1; ///< the largest of them
 };
@@ -60,13 +60,13 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
       const double length = side_lengths[4 * r + k];
       s.class_lengths[c] += length;
       members[c] += 1;
-      shortest[c] = (std::min)(shortest[c], length);
+      if(length > 0) shortest[c] = (std::min)(shortest[c], length);
       longest[c] = (std::max)(longest[c], length);
     }
   s.class_spreads.assign(n, 1);
   for(std::size_t c = 0; c < n; ++c) {
     s.class_lengths[c] /= members[c];
-    s.class_spreads[c] = shortest[c] > 0 ? longest[c] / shortest[c] : std::numeric_limits<double>::infinity();
+    s.class_spreads[c] = longest[c] > 0 ? longest[c] / shortest[c] : 1.0;
     s.largest_class_spread = (std::max)(s.largest_class_spread, s.class_spreads[c]);
   }
 
