@@ -595,6 +595,9 @@ TEST(Remesh, ValidOnSharedMeshes)
       EXPECT_LE(frozen.quality.angle_deviation_deg, 10.0);
       EXPECT_GE(frozen.quality.edge_ratio, 0.60);
     }
+    // Open (issue 4): joint's one folded quad lies in a strip whose side class ties arcs of 0.7
+    // and 10.8 mean edge lengths (Domain_sizing::class_spreads); no other mesh may fold.
+    EXPECT_LE(c.quality.folded_quads, name == "joint_quad.obj" ? 1u : 0u) << file;
     // The paper's Table 1: 3.7 to 10.2 degrees, 0.60 to 0.70.
     EXPECT_LE(c.quality.angle_deviation_deg, 10.0) << file;
     EXPECT_GE(c.quality.edge_ratio, 0.60) << file;

@@ -88,6 +88,40 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
   // seen in its interpolation domain from every rectangle of that domain.
   const Interpolation_domains domains(domain);
   std::vector<double> depth(out.number_of_vertices(), -std::numeric_limits<double>::infinity());
+  // Samples near a singular corner are taken from its Vertex domain whenever it has them: one
+  // chart for the whole neighbourhood, rather than a mix of the power map and rigid layings
+  // (which place the same point at different places of the surface) chosen by depth alone.
+  std::vector<Laid_triangle> laid(parametrization.triangles.size());
+  double unit = 0;
+  std::size_t counted = 0;
+  auto longest_edge = [](const Laid_triangle& l) {
+    double e = 0;
+    for(unsigned c = 0; c < 3; ++c) e = (std::max)(e, std::hypot(l.uv[c][0] - l.uv[(c + 1) % 3][0], l.uv[c][1] - l.uv[(c + 1) % 3][1]));
+    return e;
+  };
+  for(std::size_t t = 0; t < laid.size(); ++t) {
+    const auto& v = parametrization.triangles[t].vertices;
+    laid[t] = domains.lay({{parametrization.vertex_points[v[0]], parametrization.vertex_points[v[1]], parametrization.vertex_points[v[2]]}});
+    if(laid[t].domain == Laid_triangle::none) continue;
+    unit += longest_edge(laid[t]);
+    ++counted;
+  }
+  // The neighbourhood: three of the triangles' edges in the domain, at least three units.
+  const double prefer_radius = 3 * (std::max)(1.0, counted > 0 ? unit / double(counted) : 1.0);
+  std::vector<std::size_t> preferred(out.number_of_vertices(), Interpolation_domains::none);
+  std::vector<char> in_preferred(out.number_of_vertices(), 0);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    const long h = long(domain.rectangle(r).size[1]);
+    for(unsigned k = 0; k < 4; ++k) {
+      const std::size_t node = domain.rectangle(r).corners[k];
+      if(domain.node_valence(node) == 4 || !domains[domains.vertex_domain(node)].is_injective()) continue;
+      const std::array<double, 2> corner = domain.corner_point(r, k);
+      for(std::size_t x = 0; x < sample[r].size(); ++x) {
+        const double i = double(x / std::size_t(h + 1)), j = double(x % std::size_t(h + 1));
+        if(std::hypot(i - corner[0], j - corner[1]) <= prefer_radius) preferred[std::size_t(sample[r][x])] = domains.vertex_domain(node);
+      }
+    }
+  }
   auto sample_triangle = [&](const Parametrized_triangle& t, const Laid_triangle& l, double area) {
     const auto& a = l.uv[0];
     const auto& b = l.uv[1];
@@ -118,8 +152,12 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
           double l2 = 1 - l0 - l1;
           const double d = (std::min)({l0, l1, l2});
           const Remesh_vertex v = sample[r][std::size_t(i * (h + 1) + j)];
-          if(d <= depth[std::size_t(v)]) continue;
+          const bool prefer = l.domain == preferred[std::size_t(v)] && d >= -1e-9;
+          const bool had = in_preferred[std::size_t(v)] != 0;
+          if(had && !prefer) continue;                          // found in the preferred chart already
+          if(had == prefer && d <= depth[std::size_t(v)]) continue; // of the same rank: the deeper
           depth[std::size_t(v)] = d;
+          in_preferred[std::size_t(v)] = prefer ? 1 : 0;
           if(d < 0) { // outside: the nearest point of the triangle, roughly
             l0 = (std::max)(0.0, l0);
             l1 = (std::max)(0.0, l1);
@@ -134,19 +172,22 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
         }
     }
   };
-  for(const Parametrized_triangle& t : parametrization.triangles) {
+  for(std::size_t ti = 0; ti < parametrization.triangles.size(); ++ti) {
+    const Parametrized_triangle& t = parametrization.triangles[ti];
     const std::array<Domain_point, 3> at{{parametrization.vertex_points[t.vertices[0]], parametrization.vertex_points[t.vertices[1]],
                                           parametrization.vertex_points[t.vertices[2]]}};
     // In its interpolation domain, and also in the Vertex domain of every singular corner near
     // its corners: there the triangles laid by the power map and those laid rigidly leave
     // slivers between them, which the Vertex domain alone covers without gaps.
-    std::vector<Laid_triangle> layings{domains.lay(at)};
+    std::vector<Laid_triangle> layings{laid[ti]};
+    // Near enough: the triangle may cover a sample of the corner's neighbourhood.
+    const double near = prefer_radius + (layings[0].domain != Laid_triangle::none ? 2 * longest_edge(layings[0]) : 2.0);
     for(const Domain_point& p : at)
       for(unsigned k = 0; k < 4; ++k) {
         const std::size_t node = domain.rectangle(p.rectangle).corners[k];
         if(domain.node_valence(node) == 4) continue;
         const std::array<double, 2> corner = domain.corner_point(p.rectangle, k);
-        if(std::hypot(p.u - corner[0], p.v - corner[1]) > 2.0) continue; // two units: the samples around it
+        if(std::hypot(p.u - corner[0], p.v - corner[1]) > near) continue;
         const std::size_t e = domains.vertex_domain(node);
         bool known = false;
         for(const Laid_triangle& x : layings) known = known || x.domain == e;
