@@ -105,6 +105,14 @@ struct Quad_domain_result
 ///     \cgalParamDescription{the interval of scales w of the sizing (Sec. 4.6); overrides `target_edge_length`}
 ///     \cgalParamType{`std::pair<double, double>`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{snapping_distance}
+///     \cgalParamDescription{with `feature_handling` `snap` or `freeze` and creases in
+///       `edge_is_constrained_map`: how far from a rectangle side, in units of the domain, a
+///       crease edge is pulled onto it by the smoothing (Sec. 4.5,
+///       `Quad_domains::smooth_quad_domain_parametrization()`)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_domain_point_map}
 ///     \cgalParamDescription{a property map filled with the domain point of each vertex of `mesh`}
 ///     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key and `Domain_point` as value}
