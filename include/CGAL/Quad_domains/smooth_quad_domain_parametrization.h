@@ -201,7 +201,6 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
   for(std::size_t t = 0; t < triangles.size(); ++t) laid[t] = lay(t);
   auto flipped = [&](const Laid_triangle& l) { return l.domain != Laid_triangle::none && l.signed_area() < 0; };
 
-
   // Feature snapping (Sec. 4.5): the crease edges matched to sides, and each vertex's penalty.
   internal::Crease_snaps snaps(domains);
   {
@@ -454,19 +453,18 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
             rhs(Eigen::Index(local[v]), Eigen::Index(j)) += snaps.solve_weight(v) * value;
           }
         }
+        const bool apart = !pulls[0].empty() || !pulls[1].empty();
         Eigen::MatrixXd x(Eigen::Index(n), 2);
         bool solved = true;
-        for(unsigned j = 0; j < 2 && solved; ++j) {
-          if(j == 1 && pulls[0].empty() && pulls[1].empty()) break; // one solve for both
+        for(unsigned j = 0; j < (apart ? 2u : 1u) && solved; ++j) {
           std::vector<Eigen::Triplet<double>> all = entries;
           all.insert(all.end(), pulls[j].begin(), pulls[j].end());
           Matrix h(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
           h.setFromTriplets(all.begin(), all.end());
           Eigen::SimplicialLDLT<Matrix> solver(h);
           solved = solver.info() == Eigen::Success;
-          if(!solved) break;
-          if(pulls[0].empty() && pulls[1].empty()) x = solver.solve(rhs);
-          else x.col(Eigen::Index(j)) = solver.solve(rhs.col(Eigen::Index(j)));
+          if(solved && apart) x.col(Eigen::Index(j)) = solver.solve(rhs.col(Eigen::Index(j)));
+          else if(solved) x = solver.solve(rhs); // one solve for both coordinates
         }
         if(!solved || !x.allFinite()) break; // left as it is
         for(std::size_t i = 0; i < free.size(); ++i)

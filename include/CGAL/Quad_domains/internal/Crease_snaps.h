@@ -111,26 +111,16 @@ public:
   // sides. 0 for a vertex without crease to snap.
   double penalty(std::size_t v, const Domain_point& p) const
   {
-    if(!has(v)) return 0;
-    const Snap& s = snaps_[slot_[v]];
-    const std::vector<Domain_point> same = domains_.equivalents(p);
-    double e = 0;
-    for(unsigned i = 0; i < s.count; ++i) {
-      const double x = distance(s.sides[i], same);
-      e += s.weight * x * x;
-    }
-    return e;
+    const std::array<double, 2> x = distances(v, p);
+    const double weight = has(v) ? snaps_[slot_[v]].weight : 0.0;
+    return weight * (x[0] * x[0] + x[1] * x[1]);
   }
 
   // The largest distance of vertex `v` at `p` to one of its sides.
   double residual(std::size_t v, const Domain_point& p) const
   {
-    if(!has(v)) return 0;
-    const Snap& s = snaps_[slot_[v]];
-    const std::vector<Domain_point> same = domains_.equivalents(p);
-    double r = 0;
-    for(unsigned i = 0; i < s.count; ++i) r = (std::max)(r, distance(s.sides[i], same));
-    return r;
+    const std::array<double, 2> x = distances(v, p);
+    return (std::max)(x[0], x[1]);
   }
 
   // The line of side `s` in the chart, when it is straight, parallel to an axis and the chart
@@ -163,6 +153,17 @@ private:
     unsigned count = 0;
     double weight = 0, solve_weight = 0;
   };
+
+  // The distances of vertex `v` at `p` to its sides (0 for sides it does not have).
+  std::array<double, 2> distances(std::size_t v, const Domain_point& p) const
+  {
+    std::array<double, 2> x{{0, 0}};
+    if(!has(v)) return x;
+    const Snap& s = snaps_[slot_[v]];
+    const std::vector<Domain_point> same = domains_.equivalents(p);
+    for(unsigned i = 0; i < s.count; ++i) x[i] = distance(s.sides[i], same);
+    return x;
+  }
 
   Domain_side canonical(Domain_side s) const
   {
