@@ -36,6 +36,21 @@ target_include_directories(Quad_domains INTERFACE
 target_link_libraries(Quad_domains INTERFACE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)
 target_compile_features(Quad_domains INTERFACE cxx_std_17)
 
+# Install: the headers, the tool and a package config, so that another project's
+# find_package(Quad_domains) gives the target Quad_domains::Quad_domains.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(QUAD_DOMAINS_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Quad_domains")
+install(DIRECTORY include/ DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(TARGETS Quad_domains EXPORT Quad_domainsTargets)
+install(EXPORT Quad_domainsTargets NAMESPACE Quad_domains:: DESTINATION "${QUAD_DOMAINS_CMAKE_DIR}")
+configure_package_config_file(cmake/Quad_domainsConfig.cmake.in "${PROJECT_BINARY_DIR}/Quad_domainsConfig.cmake"
+                              INSTALL_DESTINATION "${QUAD_DOMAINS_CMAKE_DIR}")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/Quad_domainsConfigVersion.cmake" COMPATIBILITY SameMinorVersion
+                                 ARCH_INDEPENDENT)
+install(FILES "${PROJECT_BINARY_DIR}/Quad_domainsConfig.cmake" "${PROJECT_BINARY_DIR}/Quad_domainsConfigVersion.cmake"
+        DESTINATION "${QUAD_DOMAINS_CMAKE_DIR}")
+
 if(QUAD_DOMAINS_BUILD_TOOL)
   add_subdirectory(src)
 endif()

@@ -22,3 +22,10 @@ quad_domains_test(test_corridors test_corridors.cpp)
 target_compile_options(test_corridors PRIVATE $<$<CONFIG:Debug>:-O2>)
 quad_domains_test(test_domain test_domain.cpp)
 target_compile_options(test_domain PRIVATE $<$<CONFIG:Debug>:-O2>)
+
+# Install into a fresh prefix and build a user's project against it alone.
+add_test(NAME install_and_consume
+         COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
+                 "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test" "-DCONFIG=$<CONFIG>"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake")
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)

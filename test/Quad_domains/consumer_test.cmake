@@ -1,0 +1,35 @@
+# Installs the build tree BUILD_DIR into a fresh prefix under WORK_DIR, then configures, builds
+# and runs the consumer project (SOURCE_DIR) against that prefix alone, and runs the installed
+# tool. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCONFIG=... -P this.
+foreach(var BUILD_DIR SOURCE_DIR WORK_DIR CONFIG)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "consumer_test.cmake needs -D${var}=...")
+  endif()
+endforeach()
+set(prefix "${WORK_DIR}/prefix")
+set(build "${WORK_DIR}/build")
+file(REMOVE_RECURSE "${WORK_DIR}")
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${what}: exit ${rc}\n${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (exit ${rc}):\n${out}\n${err}")
+  endif()
+endfunction()
+
+run("install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" --config "${CONFIG}")
+foreach(file include/CGAL/simplify_quad_domain.h bin/quad_domains)
+  if(NOT EXISTS "${prefix}/${file}")
+    message(FATAL_ERROR "the install lacks ${file}")
+  endif()
+endforeach()
+file(GLOB_RECURSE configs "${prefix}/*/Quad_domainsConfig.cmake")
+if(NOT configs)
+  message(FATAL_ERROR "the install lacks Quad_domainsConfig.cmake")
+endif()
+run("installed tool" "${prefix}/bin/quad_domains" --help)
+run("configure consumer" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${build}" "-DCMAKE_BUILD_TYPE=${CONFIG}"
+    "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+run("build consumer" "${CMAKE_COMMAND}" --build "${build}" --config "${CONFIG}")
+run("run consumer" "${build}/consumer")
