@@ -1,4 +1,5 @@
 # The two commands of the README: `make demo` and `make test`.
+SHELL := /bin/bash
 JOBS ?= 2
 RELEASE_DIR := build/release
 DEBUG_DIR := build/debug
@@ -28,15 +29,14 @@ test-debug: build-debug
 
 test: test-release test-debug
 
+# Prints every benchmark and writes the results tables of the documentation anew, measured on
+# this machine.
 bench: build-release
 	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_extraction
-	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification
-	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline
+	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification | tee doc/Quad_domains/simplification_results.txt
+	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline | tee doc/Quad_domains/pipeline_results.txt
 
-# The results tables of the documentation, measured again on this machine.
-results: build-release
-	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification > doc/Quad_domains/simplification_results.txt
-	$(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline > doc/Quad_domains/pipeline_results.txt
+results: bench
 
 clean:
 	rm -rf build out

@@ -4,8 +4,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Quad_domains/extract_separatrix_graph.h>
-#include <CGAL/Quad_domains/generate_quad_meshes.h>
-#include <CGAL/Quad_domains/read_quad_mesh.h>
+#include "example_mesh.h"
 
 #include <iostream>
 
@@ -16,15 +15,7 @@ namespace QD = CGAL::Quad_domains;
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  if(argc > 1) {
-    const QD::Input_report report = QD::read_quad_mesh(argv[1], mesh);
-    if(report.has_errors()) {
-      std::cerr << report.first_error()->message << '\n';
-      return 2;
-    }
-  } else {
-    QD::make_twisted_cube(8, 1, mesh); // the paper's Fig. 4 situation
-  }
+  if(!example_mesh(argc, argv, mesh, 8, 1)) return 2;
 
   const QD::Separatrix_graph<Mesh> graph = QD::extract_separatrix_graph(mesh);
   std::cout << "singular nodes: " << graph.number_of_singular_nodes() << '\n'

@@ -6,8 +6,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/simplify_quad_domain.h>
 
-#include <CGAL/Quad_domains/generate_quad_meshes.h>
-#include <CGAL/Quad_domains/read_quad_mesh.h>
+#include "example_mesh.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -19,15 +18,7 @@ namespace QD = CGAL::Quad_domains;
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  if(argc > 1) {
-    const QD::Input_report report = QD::read_quad_mesh(argv[1], mesh);
-    if(report.has_errors()) {
-      std::cerr << report.first_error()->message << '\n';
-      return 2;
-    }
-  } else {
-    QD::make_twisted_cube(16, 3, mesh);
-  }
+  if(!example_mesh(argc, argv, mesh)) return 2;
 
   // Creases from a dihedral angle, frozen during simplification (Sec. 3.7).
   auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
