@@ -5,7 +5,7 @@ RELEASE_DIR := build/release
 DEBUG_DIR := build/debug
 CMAKE_FLAGS ?=
 
-.PHONY: deps demo test build-release build-debug test-release test-debug bench results clean
+.PHONY: deps demo test build-release build-debug test-release test-debug bench results doc clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -37,6 +37,10 @@ bench: build-release
 	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline | tee doc/Quad_domains/pipeline_results.txt
 
 results: bench
+
+# The reference manual, build/doc/html/index.html; fails on any doxygen warning.
+doc: deps
+	cmake -DDOXYGEN=doxygen -DSOURCE_DIR=$(CURDIR) -DOUTPUT_DIR=$(CURDIR)/build/doc -P test/Quad_domains/documentation_test.cmake
 
 clean:
 	rm -rf build out

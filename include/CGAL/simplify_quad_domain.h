@@ -23,15 +23,16 @@
 namespace CGAL {
 namespace Quad_domains {
 
+/// \ingroup PkgQuadDomainsRef
 /// Counts and energy of one separatrix graph.
 struct Graph_counts
 {
-  std::size_t separatrices = 0;
-  std::size_t crossings = 0;
-  std::size_t patches = 0;
-  std::size_t rectangular_patches = 0;
-  double energy = 0;
-  double drift = 0;
+  std::size_t separatrices = 0;        ///< number of separatrices
+  std::size_t crossings = 0;           ///< number of crossing nodes (regular vertices where separatrices cross)
+  std::size_t patches = 0;             ///< number of patches
+  std::size_t rectangular_patches = 0; ///< patches that are topological rectangles (`Patch::is_rectangle()`)
+  double energy = 0;                   ///< k * drift + extension over all separatrices (Sec. 3.2), k the `drift_weight` (default 5)
+  double drift = 0;                    ///< total drift of the separatrices, in units of the mesh's mean edge length
 };
 
 /// \ingroup PkgQuadDomainsRef
@@ -53,12 +54,15 @@ Graph_counts count_graph(const Separatrix_graph<PolygonMesh>& graph,
   return c;
 }
 
+/// \ingroup PkgQuadDomainsRef
 /// What `simplify_quad_domain()` returns.
 template <class PolygonMesh>
 struct Quad_domain_result
 {
+  /// The point type of the vertex points of `PolygonMesh`, and of `remesh`.
   typedef typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type Point_3;
 
+  /// Takes the graphs before and after simplification and its statistics; `simplify_quad_domain()` fills in the rest.
   Quad_domain_result(Separatrix_graph<PolygonMesh> initial, Separatrix_graph<PolygonMesh> simplified,
                      const Simplification_statistics& statistics)
     : initial_graph(std::move(initial)), simplified_graph(std::move(simplified)), simplification(statistics)
@@ -66,24 +70,28 @@ struct Quad_domain_result
 
   Separatrix_graph<PolygonMesh> initial_graph;    ///< the separatrices of the input (Sec. 3.8)
   Separatrix_graph<PolygonMesh> simplified_graph; ///< after simplification (Sec. 3.3-3.7)
+  /// \var before
+  /// `count_graph()` of `initial_graph`
+  /// \var after
+  /// `count_graph()` of `simplified_graph`
   Graph_counts before, after;
-  Simplification_statistics simplification;
-  double extraction_seconds = 0;
-  double simplification_seconds = 0;
+  Simplification_statistics simplification; ///< what the simplification did
+  double extraction_seconds = 0;            ///< wall-clock time of the extraction of `initial_graph`, in seconds
+  double simplification_seconds = 0;        ///< of the simplification (and the extraction of the graph it starts from), in seconds
 
   /// Whether the later stages ran: they need every patch of the simplified graph to be a
   /// rectangle; otherwise `domain_error` says why not.
   bool has_domain = false;
-  std::string domain_error;
+  std::string domain_error;                    ///< the message of `make_quad_domain()`'s exception; empty if `has_domain`
   Quad_domain domain;                          ///< Sec. 4.1, sized (Sec. 4.6)
-  Domain_sizing sizing;
+  Domain_sizing sizing;                        ///< the final sizing, from the side lengths of the first smoothed parametrization
   Quad_domain_parametrization parametrization; ///< Sec. 4.3, smoothed (Sec. 4.4)
-  Smoothing_statistics smoothing;
+  Smoothing_statistics smoothing;              ///< the smoothing after the final sizing; `flipped_before` and `moved_to_other_rectangle` span both runs
   CGAL::Surface_mesh<Point_3> remesh;          ///< with the face property "f:rectangle"
-  Quad_mesh_quality remesh_quality;
-  double domain_seconds = 0;
-  double parametrization_seconds = 0;
-  double remesh_seconds = 0;
+  Quad_mesh_quality remesh_quality;            ///< `measure_quad_mesh()` of `remesh`
+  double domain_seconds = 0;                   ///< wall-clock time of building the domain and its first sizing, in seconds
+  double parametrization_seconds = 0;          ///< of the parametrization, both smoothings and the final sizing, in seconds
+  double remesh_seconds = 0;                   ///< of the remesh and its measurement, in seconds
 };
 
 } // namespace Quad_domains

@@ -29,3 +29,11 @@ add_test(NAME install_and_consume
                  "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test" "-DCONFIG=$<CONFIG>"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake")
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
+
+# The reference manual builds without a doxygen warning (`make doc` builds the same).
+find_program(DOXYGEN_EXECUTABLE doxygen)
+if(DOXYGEN_EXECUTABLE)
+  add_test(NAME documentation
+           COMMAND "${CMAKE_COMMAND}" "-DDOXYGEN=${DOXYGEN_EXECUTABLE}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                   "-DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/documentation" -P "${CMAKE_CURRENT_SOURCE_DIR}/documentation_test.cmake")
+endif()

@@ -37,9 +37,11 @@ struct Simplification_statistics
   std::size_t rejected_as_seen = 0; ///< moves rejected by the configuration table
   std::size_t cycle_budget_hits = 0; ///< searches cut by `moves_per_cycle`
   bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
-  double energy_before = 0, energy_after = 0;
-  double drift_before = 0, drift_after = 0;
-  double seconds = 0;
+  /// Total energy `k * drift + extension` of the separatrices before the run, in mean edge lengths.
+  double energy_before = 0, energy_after = 0; ///< the same after the run
+  /// Total drift of the separatrices before the run, in mean edge lengths.
+  double drift_before = 0, drift_after = 0;   ///< the same after the run
+  double seconds = 0;             ///< wall-clock time of the run
 };
 
 /// The state handed to a `cycle_visitor` after each successful cycle, and to `progress` after
@@ -47,9 +49,9 @@ struct Simplification_statistics
 struct Cycle_report
 {
   std::size_t cycle;            ///< successful cycles so far
-  double energy;
-  std::size_t separatrices;
-  std::size_t crossings;
+  double energy;                ///< total energy `k * drift + extension` of the current separatrices
+  std::size_t separatrices;     ///< number of current separatrices
+  std::size_t crossings;        ///< crossings of the current separatrices: vertices with two passages
   std::size_t patches; ///< crossings + patches - crossings of the input: P - X stays as it is
   double seconds;      ///< since the simplification started
   std::size_t openings_tried = 0; ///< in the current scan of opening moves

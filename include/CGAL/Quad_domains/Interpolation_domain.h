@@ -58,12 +58,15 @@ inline Rigid_map rigid_across(const Quad_domain& d, Domain_side s)
 class Interpolation_domain
 {
 public:
+  /// A position (x, y) in the chart.
   typedef std::array<double, 2> Chart_point;
+  /// The kind of domain: Face (one rectangle), Edge (two glued along a side), Vertex (those around a node).
   enum Kind { face = 0, edge = 1, vertex = 2 };
 
+  /// One rectangle of the domain as placed in the chart.
   struct Piece
   {
-    std::size_t rectangle = 0;
+    std::size_t rectangle = 0; ///< index of the rectangle in the `Quad_domain`
     /// Face: 0. Edge: the side along the shared line. Vertex: the corner at the node.
     unsigned anchor = 0;
     /// Face and Edge: the rectangle's frame into the chart. Vertex: into the corner's own frame
@@ -71,8 +74,11 @@ public:
     internal::Rigid_map frame;
   };
 
+  /// Face, Edge or Vertex.
   Kind kind() const { return kind_; }
+  /// 1 for a Face domain, 2 for an Edge domain, the number of corners at the node for a Vertex domain.
   std::size_t number_of_pieces() const { return pieces_.size(); }
+  /// Piece `i`, in [0, `number_of_pieces()`); those of a Vertex domain run counter-clockwise around the node.
   const Piece& piece(std::size_t i) const { return pieces_[i]; }
   /// Whether no rectangle is a piece twice: then g_E is one-to-one on whole rectangles.
   bool is_injective() const
@@ -82,6 +88,7 @@ public:
         if(pieces_[i].rectangle == pieces_[j].rectangle) return false;
     return true;
   }
+  /// Whether rectangle `rectangle` is a piece (at least once).
   bool contains(std::size_t rectangle) const
   {
     for(const Piece& p : pieces_)
@@ -241,10 +248,12 @@ private:
 /// A triangle of the mesh laid in one interpolation domain: the chart positions of its corners.
 struct Laid_triangle
 {
+  /// The value of `domain` when no interpolation domain holds the triangle.
   static constexpr std::size_t none = std::size_t(-1);
   std::size_t domain = none;                 ///< in `Interpolation_domains`; `none`: no domain holds it
   std::array<std::size_t, 3> piece{};          ///< the piece each corner is seen through
   std::array<std::array<double, 2>, 3> uv{};   ///< chart positions
+  /// The signed area of the triangle in the chart: negative when it is folded (clockwise).
   double signed_area() const
   {
     return 0.5 * ((uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[1][1] - uv[0][1]) * (uv[2][0] - uv[0][0]));
@@ -257,8 +266,11 @@ struct Laid_triangle
 class Interpolation_domains
 {
 public:
+  /// The index of no domain (for `lay_in()`: all domains).
   static constexpr std::size_t none = std::size_t(-1);
 
+  /// Builds all the domains of `d` with its current sizes (the frames depend on them). Keeps a
+  /// reference to `d`, which must outlive this object.
   explicit Interpolation_domains(const Quad_domain& d) : domain_(&d)
   {
     const std::size_t m = d.number_of_rectangles();
@@ -286,11 +298,18 @@ public:
         for(std::size_t i = 0; i < e.number_of_pieces(); ++i) simple_[e.piece(i).rectangle] = 0;
   }
 
+  /// The domain these are the interpolation domains of.
   const Quad_domain& quad_domain() const { return *domain_; }
+  /// The number of domains: the Face domains, then the Edge domains, then the Vertex domains.
   std::size_t size() const { return domains_.size(); }
+  /// Domain `i`, in [0, `size()`).
   const Interpolation_domain& operator[](std::size_t i) const { return domains_[i]; }
+  /// The index of the Face domain of rectangle `r`: `r` itself.
   std::size_t face_domain(std::size_t r) const { return r; }
+  /// The index of the Edge domain of side `s`, the same as that of the side glued to it (its chart
+  /// is in the frame of whichever of the two comes first by rectangle, then side).
   std::size_t edge_domain(Domain_side s) const { return edge_of_side_[4 * s.rectangle + s.side]; }
+  /// The index of the Vertex domain of node `node` of the graph; `none` for a node at no corner.
   std::size_t vertex_domain(std::size_t node) const { return vertex_of_node_[node]; }
   /// The domains that have rectangle `r` as a piece.
   const std::vector<std::size_t>& domains_of_rectangle(std::size_t r) const { return of_rectangle_[r]; }

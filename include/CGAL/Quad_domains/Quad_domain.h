@@ -21,9 +21,11 @@ namespace Quad_domains {
 /// corner (0, 0) to (w, 0), 1 from (w, 0) to (w, h), 2 from (w, h) to (0, h), 3 from (0, h) to (0, 0).
 struct Domain_side
 {
-  std::size_t rectangle = 0;
-  unsigned side = 0;
+  std::size_t rectangle = 0; ///< index of the rectangle in the `Quad_domain`
+  unsigned side = 0;         ///< 0 to 3, as above
+  /// Whether both name the same side of the same rectangle.
   bool operator==(const Domain_side& o) const { return rectangle == o.rectangle && side == o.side; }
+  /// Whether they name different sides.
   bool operator!=(const Domain_side& o) const { return !(*this == o); }
 };
 
@@ -31,7 +33,11 @@ struct Domain_side
 /// A point of the domain: a rectangle and coordinates `u` in [0, width], `v` in [0, height].
 struct Domain_point
 {
-  std::size_t rectangle = 0;
+  std::size_t rectangle = 0; ///< index of the rectangle in the `Quad_domain`; `Quad_domain::none`: no point
+  /// \var u
+  /// the first coordinate, along side 0 (in [0, width])
+  /// \var v
+  /// the second coordinate, along side 1 (in [0, height])
   double u = 0, v = 0;
 };
 
@@ -42,8 +48,10 @@ struct Domain_point
 class Quad_domain
 {
 public:
+  /// The index of no rectangle, patch or side (e.g. `Domain_point::rectangle` of a point not placed).
   static constexpr std::size_t none = std::size_t(-1);
 
+  /// A rectangle of the domain, [0, w] x [0, h] in its own (u, v) frame, standing for one patch of the graph.
   struct Rectangle
   {
     std::size_t patch = none;            ///< the patch of the graph
@@ -53,13 +61,17 @@ public:
     std::array<std::size_t, 2> size{{0, 0}}; ///< integer width and height, 0 until sized
   };
 
+  /// The number of rectangles, one per patch of the graph.
   std::size_t number_of_rectangles() const { return rectangles_.size(); }
+  /// Rectangle `r`, in [0, `number_of_rectangles()`).
   const Rectangle& rectangle(std::size_t r) const { return rectangles_[r]; }
   /// The rectangle of a patch of the graph.
   std::size_t rectangle_of_patch(std::size_t patch) const { return rectangle_of_patch_[patch]; }
   /// The side that lies along a dart of the graph (the rectangle on the dart's left).
   Domain_side side_of_dart(std::size_t dart) const { return side_of_dart_[dart]; }
+  /// The side that side `s` is glued to (the other side of its arc).
   Domain_side glued(Domain_side s) const { return rectangles_[s.rectangle].glued[s.side]; }
+  /// The number of nodes of the graph (node indices are those of the graph).
   std::size_t number_of_nodes() const { return node_valence_.size(); }
   /// How many rectangle corners meet at a node of the graph.
   std::size_t node_valence(std::size_t node) const { return node_valence_[node]; }
@@ -67,6 +79,7 @@ public:
   /// Sides that must have equal lengths, opposite sides of a rectangle and glued sides, form
   /// classes (Sec. 4.6); one size per class.
   std::size_t number_of_side_classes() const { return number_of_classes_; }
+  /// The side class of side `s`, in [0, `number_of_side_classes()`).
   std::size_t side_class(Domain_side s) const { return side_class_[4 * s.rectangle + s.side]; }
 
   /// Sets the sizes from one integer (at least 1) per side class.
@@ -124,6 +137,7 @@ public:
     return p;
   }
 
+  /// The vector (x, y) turned counter-clockwise by `quarter_turns` times 90 degrees.
   static std::array<double, 2> rotate(unsigned quarter_turns, double x, double y)
   {
     switch(quarter_turns % 4) {

@@ -21,9 +21,11 @@ namespace Quad_domains {
 /// Extension and drift of a line, in units of the mesh's mean edge length.
 struct Separatrix_measure
 {
-  double extension = 0;
-  double drift = 0;
+  double extension = 0; ///< sum of |e| cos(theta) over the edges
+  double drift = 0;     ///< sum of |e| |sin(theta)| over the edges
+  /// The energy `k * drift + extension`, for drift weight `k`.
   double energy(double k) const { return k * drift + extension; }
+  /// Adds the extension and drift of `o` (measures add up along a chain).
   Separatrix_measure& operator+=(const Separatrix_measure& o)
   {
     extension += o.extension;
@@ -48,8 +50,12 @@ class Separatrix_energy
   typedef boost::graph_traits<PolygonMesh> GT;
 
 public:
+  /// A halfedge of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
 
+  /// Computes the terms of every edge of `mesh` for drift weight `k`; `index` must be the indices of `mesh`,
+  /// and both must outlive the object. `np`: `vertex_point_map` and `field_direction_map`, as in
+  /// `simplify_separatrix_graph()`. Edges shorter than 1/1000 of the mean length count as that long.
   template <class NamedParameters>
   Separatrix_energy(const PolygonMesh& mesh, const internal::Mesh_indices<PolygonMesh>& index, double k,
                     const NamedParameters& np)
@@ -105,12 +111,17 @@ public:
     }
   }
 
+  /// The drift weight `k`.
   double k() const { return k_; }
+  /// The mean edge length of the mesh, the unit of the terms (1 if the mesh has no edge of nonzero length).
   double mean_edge_length() const { return mean_length_; }
-  /// Terms of `h` as an F step, and as an S step.
+  /// Terms of `h` as an F step (the same for both halfedges of an edge).
   const Separatrix_measure& along(halfedge_descriptor h) const { return f_[(*index_)(h)]; }
+  /// Terms of `h` as an S step (the same for both halfedges of an edge).
   const Separatrix_measure& across(halfedge_descriptor h) const { return s_[(*index_)(h)]; }
+  /// Energy of `h` as an F step: `along(h).energy(k())`.
   double cost_along(halfedge_descriptor h) const { return along(h).energy(k_); }
+  /// Energy of `h` as an S step: `across(h).energy(k())`.
   double cost_across(halfedge_descriptor h) const { return across(h).energy(k_); }
 
   /// Measures a chain: a step that turns after an F step is an S step, the turn back after it is F.

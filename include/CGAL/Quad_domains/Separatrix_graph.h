@@ -51,34 +51,46 @@ class Separatrix_graph
   typedef boost::graph_traits<PolygonMesh> GT;
 
 public:
+  /// A vertex of the mesh.
   typedef typename GT::vertex_descriptor vertex_descriptor;
+  /// A halfedge of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// An edge of the mesh.
   typedef typename GT::edge_descriptor edge_descriptor;
+  /// A face of the mesh.
   typedef typename GT::face_descriptor face_descriptor;
+  /// A path of mesh halfedges, each starting at the target of the one before.
   typedef std::vector<halfedge_descriptor> Halfedge_chain;
 
+  /// The index of no node, arc, separatrix, dart or patch.
   static constexpr std::size_t none = std::size_t(-1);
 
+  /// A node: an irregular mesh vertex, or one where separatrices cross or end (the vertex bundle of `Graph`).
   struct Node
   {
-    vertex_descriptor vertex;
-    Node_kind kind;
+    vertex_descriptor vertex; ///< the mesh vertex
+    Node_kind kind; ///< why the vertex is a node
     std::size_t valence; ///< number of mesh edges at the vertex
   };
 
+  /// An arc: the piece of one separatrix between two consecutive nodes on it (the edge bundle of `Graph`).
   struct Arc
   {
     Halfedge_chain halfedges; ///< from `source_node` to `target_node`
-    std::size_t source_node = none;
-    std::size_t target_node = none;
-    std::size_t separatrix = none;
+    std::size_t source_node = none; ///< index of its first node (`none` only in a default-constructed `Arc`)
+    std::size_t target_node = none; ///< index of its last node (`none` only in a default-constructed `Arc`)
+    std::size_t separatrix = none; ///< index of the separatrix it is a piece of
     std::size_t index = none; ///< position in `arc()` order; the edge index of the graph
   };
 
+  /// The Boost graph: nodes as vertices, arcs as undirected edges (self-loops and parallel arcs allowed).
   typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, Node, Arc> Graph;
+  /// A node of `graph()`: the node's index itself (`vecS`).
   typedef typename boost::graph_traits<Graph>::vertex_descriptor node_descriptor;
+  /// An arc of `graph()`; `arc_descriptor_of()` gives it from the arc's index.
   typedef typename boost::graph_traits<Graph>::edge_descriptor arc_descriptor;
 
+  /// A separatrix: one of the constructor's halfedge chains, cut into arcs at the nodes on it.
   struct Separatrix
   {
     Halfedge_chain halfedges;      ///< port to port (or port to boundary)
@@ -87,23 +99,29 @@ public:
     bool on_crease = false;        ///< every edge is marked in the crease map (Sec. 3.7)
   };
 
+  /// A patch: a maximal set of mesh faces connected across edges on no separatrix (a face of the graph on the surface).
   struct Patch
   {
-    std::size_t faces = 0;
+    std::size_t faces = 0;            ///< number of mesh faces in the patch
     std::vector<std::vector<std::size_t>> boundary; ///< loops of darts, the patch on their left
     std::size_t corners = 0;          ///< node corners met along the boundary
     long euler_characteristic = 0;    ///< of the patch cut open along the separatrices
     std::size_t singular_inside = 0;  ///< singular vertices not on the patch boundary
+    /// A topological disk: Euler characteristic 1 and one boundary loop.
     bool is_disk() const { return euler_characteristic == 1 && boundary.size() == 1; }
     /// A topological rectangle: a disk with four corners and no singularity inside.
     bool is_rectangle() const { return is_disk() && corners == 4 && singular_inside == 0; }
   };
 
+  /// Per node index, the arcs around the node counter-clockwise: the storage `Planar_embedding` reads.
   typedef std::vector<std::vector<arc_descriptor>> Embedding_storage;
+  /// Property map from a node to its arcs counter-clockwise, a model of Boost's `PlanarEmbedding` (see `planar_embedding()`).
   typedef boost::iterator_property_map<typename Embedding_storage::const_iterator,
                                        typename boost::property_map<Graph, boost::vertex_index_t>::const_type>
       Planar_embedding;
 
+  /// Builds the graph of the halfedge chains `separatrices` (non-empty, obeying R1-R3) on `mesh`, which
+  /// must outlive it; `ecm`, an edge property map to `bool`, marks the crease edges (`Separatrix::on_crease`).
   template <class EdgeIsConstrainedMap>
   Separatrix_graph(const PolygonMesh& mesh, std::vector<Halfedge_chain> separatrices, EdgeIsConstrainedMap ecm)
     : mesh_(&mesh), index_(mesh)
@@ -111,6 +129,7 @@ public:
     build(std::move(separatrices), ecm);
   }
 
+  /// Builds the graph with no crease edges (`Separatrix::on_crease` is `false`).
   Separatrix_graph(const PolygonMesh& mesh, std::vector<Halfedge_chain> separatrices)
     : Separatrix_graph(mesh, std::move(separatrices), CGAL::Static_boolean_property_map<edge_descriptor, false>())
   {}
@@ -119,7 +138,9 @@ public:
   // operations (it copies), so edge descriptors are bound again to the new graph's edges.
   Separatrix_graph(const Separatrix_graph&) = delete;
   Separatrix_graph& operator=(const Separatrix_graph&) = delete;
+  /// Move constructor; `other` may then only be assigned to or destroyed.
   Separatrix_graph(Separatrix_graph&& other) noexcept(false) { *this = std::move(other); }
+  /// Move assignment; `other` may then only be assigned to or destroyed.
   Separatrix_graph& operator=(Separatrix_graph&& other)
   {
     mesh_ = other.mesh_;
@@ -152,18 +173,27 @@ public:
     return c;
   }
 
+  /// The mesh the graph lies on.
   const PolygonMesh& mesh() const { return *mesh_; }
+  /// The Boost graph of nodes and arcs.
   const Graph& graph() const { return graph_; }
+  /// The dense indices of the mesh's vertices, halfedges and faces that the graph's per-element tables use.
   const internal::Mesh_indices<PolygonMesh>& indices() const { return index_; }
 
   // ---- nodes
+  /// Number of nodes; node indices run from 0 to this minus 1.
   std::size_t number_of_nodes() const { return num_vertices(graph_); }
+  /// The node of index `n`.
   const Node& node(std::size_t n) const { return graph_[node_descriptor(n)]; }
   /// The node at mesh vertex `v`, or `none`.
   std::size_t node_of_vertex(vertex_descriptor v) const { return node_of_vertex_[index_(v)]; }
+  /// Whether mesh vertex `v` is irregular: valence != 4 inside, != 3 on the boundary (isolated vertices are not).
   bool is_singular(vertex_descriptor v) const { return irregular_[index_(v)] != 0; }
+  /// Number of nodes of kind `Node_kind::singular`.
   std::size_t number_of_singular_nodes() const { return count_nodes(Node_kind::singular); }
+  /// Number of nodes of kind `Node_kind::crossing`.
   std::size_t number_of_crossings() const { return count_nodes(Node_kind::crossing); }
+  /// Number of nodes of kind `Node_kind::anchor`.
   std::size_t number_of_anchors() const { return count_nodes(Node_kind::anchor); }
   /// Singular nodes by valence.
   std::map<std::size_t, std::size_t> singular_valences() const
@@ -175,11 +205,17 @@ public:
   }
 
   // ---- arcs and separatrices
+  /// Number of arcs; arc indices (`Arc::index`) run from 0 to this minus 1.
   std::size_t number_of_arcs() const { return arcs_.size(); }
+  /// The edge of `graph()` of arc index `a`.
   arc_descriptor arc_descriptor_of(std::size_t a) const { return arcs_[a]; }
+  /// The arc of index `a`.
   const Arc& arc(std::size_t a) const { return graph_[arcs_[a]]; }
+  /// Number of separatrices; separatrix indices run from 0 to this minus 1.
   std::size_t number_of_separatrices() const { return separatrices_.size(); }
+  /// The separatrix of index `s`: the constructor's chain `s`.
   const Separatrix& separatrix(std::size_t s) const { return separatrices_[s]; }
+  /// All separatrices, by index.
   const std::vector<Separatrix>& separatrices() const { return separatrices_; }
   /// Total number of mesh edges on separatrices.
   std::size_t total_separatrix_length() const
@@ -190,17 +226,24 @@ public:
   }
   /// The separatrix through the edge of `h`, or `none`.
   std::size_t separatrix_of_halfedge(halfedge_descriptor h) const { return halfedge_separatrix_[index_(h)]; }
+  /// The arc through the edge of `h`, or `none`.
   std::size_t arc_of_halfedge(halfedge_descriptor h) const { return halfedge_arc_[index_(h)]; }
 
   // ---- darts and the rotation system
+  /// The arc index of dart `d`.
   static std::size_t arc_of_dart(std::size_t d) { return d / 2; }
+  /// The dart at the other end of `d`'s arc.
   static std::size_t opposite_dart(std::size_t d) { return d ^ 1; }
+  /// Whether `d` leaves its arc's source node (`d` even).
   static bool is_forward_dart(std::size_t d) { return (d & 1) == 0; }
+  /// Number of darts: twice the number of arcs.
   std::size_t number_of_darts() const { return 2 * arcs_.size(); }
+  /// The node that dart `d` leaves.
   std::size_t dart_origin(std::size_t d) const
   {
     return is_forward_dart(d) ? arc(d / 2).source_node : arc(d / 2).target_node;
   }
+  /// The node at the other end of dart `d`'s arc.
   std::size_t dart_target(std::size_t d) const { return dart_origin(opposite_dart(d)); }
   /// The mesh halfedge leaving the dart's origin along the dart.
   halfedge_descriptor dart_halfedge(std::size_t d) const
@@ -212,6 +255,7 @@ public:
   std::size_t dart_of_halfedge(halfedge_descriptor h) const { return halfedge_dart_[index_(h)]; }
   /// The darts around node `n`, counter-clockwise.
   const std::vector<std::size_t>& rotation(std::size_t n) const { return rotation_[n]; }
+  /// The position of dart `d` in `rotation(dart_origin(d))`.
   std::size_t position_in_rotation(std::size_t d) const { return rotation_position_[d]; }
   /// The next dart along the boundary of the face on the left of `d`.
   std::size_t next_dart_in_face(std::size_t d) const
@@ -239,9 +283,13 @@ public:
   }
 
   // ---- patches
+  /// Number of patches; patch indices run from 0 to this minus 1.
   std::size_t number_of_patches() const { return patches_.size(); }
+  /// The patch of index `p`.
   const Patch& patch(std::size_t p) const { return patches_[p]; }
+  /// The patch containing mesh face `f`.
   std::size_t patch_of_face(face_descriptor f) const { return face_patch_[index_(f)]; }
+  /// Number of patches that are topological rectangles (`Patch::is_rectangle()`).
   std::size_t number_of_rectangular_patches() const
   {
     std::size_t n = 0;
@@ -250,8 +298,11 @@ public:
   }
 
   // ---- the surface
+  /// Genus of the mesh, summed over its components.
   std::size_t genus() const { return std::size_t(topology_.genus); }
+  /// Number of connected components of the mesh that have a face.
   std::size_t number_of_components() const { return topology_.components; }
+  /// Number of boundary loops of the mesh.
   std::size_t number_of_boundary_loops() const { return topology_.boundary_loops; }
   /// The fewest patches a layout with these singularities can have on a closed mesh:
   /// S + A - 2c + 2g, from P = X + S + A - 2c + 2g (A anchors: one per torus without singularities).

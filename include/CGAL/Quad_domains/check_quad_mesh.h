@@ -81,8 +81,8 @@ struct Input_issue
   /// opened, "the mesh has no faces", the "... and N more" summary lines).
   static constexpr std::size_t no_element = static_cast<std::size_t>(-1);
 
-  Input_issue_kind kind;
-  bool is_error;
+  Input_issue_kind kind; ///< what is wrong
+  bool is_error;         ///< an error (the pipeline cannot run) rather than a warning
   /// 0-based index of the element the message names: the face for face kinds
   /// (`missing_vertex`, `non_quad_face`, `repeated_vertex`, `zero_area_face`),
   /// the vertex for vertex kinds (`non_finite_coordinate`, `non_manifold_vertex`,
@@ -90,7 +90,7 @@ struct Input_issue
   /// the smaller vertex of the edge for edge kinds (`non_manifold_edge`,
   /// `inconsistent_orientation`, `zero_length_edge`).
   std::size_t element;
-  std::string message;
+  std::string message; ///< a sentence naming the element, e.g. "face 3 has zero area"
 };
 
 /// All problems found in an input, errors and warnings, in the order found.
@@ -98,14 +98,17 @@ struct Input_issue
 /// line "... and N more <kind> issues", so that a huge broken file stays cheap.
 struct Input_report
 {
+  /// How many issues of one kind are listed before they are folded into a summary line.
   static constexpr std::size_t max_issues_per_kind = 20;
 
-  std::vector<Input_issue> issues;
+  std::vector<Input_issue> issues; ///< in the order found, with a summary line per kind past the cap
 
+  /// Whether any error was found.
   bool has_errors() const { return first_error() != nullptr; }
 
   /// Number of errors found, counting those folded into a summary line.
   std::size_t error_count() const { return count_if_error(true); }
+  /// Number of warnings found, counting those folded into a summary line.
   std::size_t warning_count() const { return count_if_error(false); }
 
   /// The first error listed, or `nullptr` if there is none.
@@ -117,6 +120,7 @@ struct Input_report
     return nullptr;
   }
 
+  /// Whether an issue of kind `k` was found.
   bool has(Input_issue_kind k) const
   {
     for(const Input_issue& i : issues)
@@ -125,11 +129,13 @@ struct Input_report
     return false;
   }
 
+  /// Records an error of kind `k` about `element` (or `Input_issue::no_element`).
   void add_error(Input_issue_kind k, std::size_t element, std::string message)
   {
     add(k, true, element, std::move(message));
   }
 
+  /// Records a warning of kind `k` about `element` (or `Input_issue::no_element`).
   void add_warning(Input_issue_kind k, std::size_t element, std::string message)
   {
     add(k, false, element, std::move(message));
@@ -190,10 +196,12 @@ private:
 class Bad_input : public std::runtime_error
 {
 public:
+  /// Wraps `report`, which should hold an error (otherwise `what()` is "bad input").
   explicit Bad_input(Input_report report)
     : std::runtime_error(what_of(report)), m_report(std::move(report))
   {}
 
+  /// The report the exception was thrown with.
   const Input_report& report() const noexcept { return m_report; }
 
 private:

@@ -18,10 +18,11 @@ namespace CGAL {
 namespace Quad_domains {
 
 /// \ingroup PkgQuadDomainsRef
+/// The quality of a quad mesh, as `measure_quad_mesh()` finds it (the paper's Table 1).
 struct Quad_mesh_quality
 {
-  std::size_t vertices = 0;
-  std::size_t faces = 0;
+  std::size_t vertices = 0;           ///< number of vertices
+  std::size_t faces = 0;              ///< number of faces, quads or not
   std::size_t irregular_vertices = 0; ///< interior vertices of valence other than 4
   double angle_deviation_deg = 0;     ///< mean over quad corners of |angle - 90 degrees|
   double edge_ratio = 0;              ///< mean over quads of shortest / longest edge

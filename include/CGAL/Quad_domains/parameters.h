@@ -39,21 +39,34 @@ enum class Candidate_enumeration {
 };
 
 namespace internal_np {
+#ifndef DOXYGEN_RUNNING // the names, listed in the comment of Named_function_parameters
 #define QUAD_DOMAINS_add_named_parameter(X, Y, Z) enum X { Y };
 #include <CGAL/Quad_domains/internal/parameters_interface.h>
 #undef QUAD_DOMAINS_add_named_parameter
+#endif
 } // namespace internal_np
 
+/// \ingroup PkgQuadDomainsRef
+/// A chain of named parameters: a `CGAL::Named_function_parameters` (so every function of CGAL
+/// reads it) whose member functions add both CGAL's names and the package's, in any order.
+/// Start a chain with a function of `CGAL::Quad_domains::parameters`. The package's names:
+/// - `drift_weight`, `field_direction_map`, `feature_handling`, `moves_per_cycle`, `max_moves`,
+///   `time_limit`, `opening_scan`, `configuration_memory`, `candidate_enumeration`,
+///   `retry_unchanged_openings`, `number_of_threads`, `cycle_visitor`, `progress`: the
+///   simplification, see `simplify_separatrix_graph()`;
+/// - `target_edge_length`, `scale_interval`, `snapping_distance`, `vertex_domain_point_map`: the
+///   domain, parametrization and remesh, see `CGAL::simplify_quad_domain()`.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
-  typedef CGAL::Named_function_parameters<T, Tag, Base> cgal_parameters;
-  typedef Named_function_parameters<T, Tag, Base> self;
+  typedef CGAL::Named_function_parameters<T, Tag, Base> cgal_parameters; ///< the CGAL chain this one is
+  typedef Named_function_parameters<T, Tag, Base> self;                  ///< this chain's type
 
-  Named_function_parameters() : cgal_parameters() {}
-  Named_function_parameters(const T& v) : cgal_parameters(v) {}
-  Named_function_parameters(const T& v, const Base& b) : cgal_parameters(v, b) {}
+  Named_function_parameters() : cgal_parameters() {} ///< the empty chain
+  Named_function_parameters(const T& v) : cgal_parameters(v) {} ///< one parameter of value `v`
+  Named_function_parameters(const T& v, const Base& b) : cgal_parameters(v, b) {} ///< `v` added to the chain `b`
 
+#ifndef DOXYGEN_RUNNING // the names, listed in the comment of Named_function_parameters
 #define CGAL_add_named_parameter(X, Y, Z)                                             \
   template <typename K>                                                               \
   Named_function_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const        \
@@ -62,7 +75,9 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   }
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
+#endif
 
+#ifndef DOXYGEN_RUNNING // the names, listed in the comment of Named_function_parameters
 #define QUAD_DOMAINS_add_named_parameter(X, Y, Z)                                     \
   template <typename K>                                                               \
   Named_function_parameters<K, internal_np::X, self> Z(const K& k) const              \
@@ -71,6 +86,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   }
 #include <CGAL/Quad_domains/internal/parameters_interface.h>
 #undef QUAD_DOMAINS_add_named_parameter
+#endif
 };
 
 namespace parameters {
@@ -80,6 +96,7 @@ inline Named_function_parameters<bool, CGAL::internal_np::all_default_t> default
   return Named_function_parameters<bool, CGAL::internal_np::all_default_t>();
 }
 
+#ifndef DOXYGEN_RUNNING // the names, listed in the comment of Named_function_parameters
 #define CGAL_add_named_parameter(X, Y, Z)                                             \
   template <typename K>                                                               \
   Named_function_parameters<K, CGAL::internal_np::X> Z(const K& k)                    \
@@ -88,7 +105,9 @@ inline Named_function_parameters<bool, CGAL::internal_np::all_default_t> default
   }
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
+#endif
 
+#ifndef DOXYGEN_RUNNING // the names, listed in the comment of Named_function_parameters
 #define QUAD_DOMAINS_add_named_parameter(X, Y, Z)                                     \
   template <typename K>                                                               \
   Named_function_parameters<K, internal_np::X> Z(const K& k)                          \
@@ -97,6 +116,7 @@ inline Named_function_parameters<bool, CGAL::internal_np::all_default_t> default
   }
 #include <CGAL/Quad_domains/internal/parameters_interface.h>
 #undef QUAD_DOMAINS_add_named_parameter
+#endif
 
 } // namespace parameters
 } // namespace Quad_domains

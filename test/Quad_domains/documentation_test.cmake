@@ -1,0 +1,20 @@
+# Builds the reference manual (doc/Quad_domains/Doxyfile) into OUTPUT_DIR and fails on any
+# doxygen warning: undocumented public API, unknown commands, broken references.
+# cmake -DDOXYGEN=... -DSOURCE_DIR=... -DOUTPUT_DIR=... -P this
+file(REMOVE_RECURSE "${OUTPUT_DIR}")
+file(MAKE_DIRECTORY "${OUTPUT_DIR}")
+file(READ "${SOURCE_DIR}/doc/Quad_domains/Doxyfile" config)
+string(APPEND config "\nOUTPUT_DIRECTORY = ${OUTPUT_DIR}\nWARN_LOGFILE = ${OUTPUT_DIR}/warnings.txt\n")
+file(WRITE "${OUTPUT_DIR}/Doxyfile" "${config}")
+execute_process(COMMAND "${DOXYGEN}" "${OUTPUT_DIR}/Doxyfile" WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "doxygen failed (exit ${rc})")
+endif()
+file(READ "${OUTPUT_DIR}/warnings.txt" warnings)
+if(NOT warnings STREQUAL "")
+  message(FATAL_ERROR "doxygen warnings:\n${warnings}")
+endif()
+if(NOT EXISTS "${OUTPUT_DIR}/html/index.html")
+  message(FATAL_ERROR "no ${OUTPUT_DIR}/html/index.html")
+endif()
+message(STATUS "documentation built without warnings: ${OUTPUT_DIR}/html/index.html")
