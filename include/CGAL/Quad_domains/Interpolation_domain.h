@@ -316,7 +316,7 @@ public:
 
   /// Lays the triangle whose corners are at the domain points `p` in the domain where it is the
   /// smallest and unfolded: the least spread (its perimeter, with quadrants unfolded rigidly),
-  /// unfolded before folded among those at most 4 times the least, the simplest kind among
+  /// unfolded before folded or flat among those at most 4 times the least, the simplest kind among
   /// equals, Face before Edge before Vertex. A point on a side is also the point of
   /// the rectangle glued there, and one at a corner that of every rectangle around the node:
   /// whichever fits. Corners in no common domain (a triangle spanning rectangles with no shared
@@ -372,7 +372,10 @@ public:
         best = &x;
         continue;
       }
-      const bool folded = x.laid.signed_area() < 0, best_folded = best->laid.signed_area() < 0;
+      // Flat counts as folded: a triangle whose corners all lie on one side is flat in the
+      // rectangle beside it and a sliver, its true shape, in the rectangle it belongs to.
+      auto degenerate = [](const Candidate& c) { return !(c.laid.signed_area() > 1e-12 * c.spread * c.spread); };
+      const bool folded = degenerate(x), best_folded = degenerate(*best);
       if(folded != best_folded) {
         if(!folded) best = &x;
       } else if(x.spread < best->spread * (1 - 1e-9) - 1e-12) {
