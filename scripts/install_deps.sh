@@ -9,6 +9,8 @@ for p in $packages; do
     missing="$missing $p"
   fi
 done
+# npm fetches three.js for the tool's report; any npm will do (Node.js's own, or Debian's).
+command -v npm >/dev/null 2>&1 || missing="$missing npm"
 [ -z "$missing" ] && exit 0
 echo "Installing:$missing"
 if [ "$(id -u)" = 0 ]; then

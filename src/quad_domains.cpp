@@ -3,6 +3,8 @@
 // Exit codes: 0 success, 1 failure (e.g. an output cannot be written), 2 bad input or usage;
 // every error is one line on stderr.
 
+#include "report_html.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -111,7 +113,10 @@ const std::map<std::string, std::string> command_help = {
      "  --opening-scan MODE   restart (default) or resume: where the next cycle's opening scan starts\n"
      "  --threads N           1, or 2 to run the two path searches of each step side by side (default:\n"
      "                        2 on a machine with two cores or more); the result is the same\n"
-     "  --quiet               no progress on stderr\n"},
+     "  --quiet               no progress on stderr\n"
+     "  --report              also write DIR/report.html: one page, to open offline in a browser, with\n"
+     "                        the input's separatrices, the simplified graph's patches and the remesh\n"
+     "                        side by side under one camera, the domain's rectangles and the numbers\n"},
     {"generate",
      "usage: quad_domains generate KIND [ARGS] -o FILE\n"
      "  twisted-cube [--size N] [--twist K]\n"
@@ -128,7 +133,7 @@ const std::map<std::string, std::string> command_help = {
     {"demo",
      "usage: quad_domains demo [-o DIR]\n"
      "  Generates a twisted cube (N = 8, K = 1), simplifies its separatrix graph and writes\n"
-     "  DIR/twisted_cube.off and the outputs of 'simplify' into DIR (default DIR: out/demo).\n"},
+     "  DIR/twisted_cube.off and the outputs of 'simplify --report' into DIR (default DIR: out/demo).\n"},
 };
 
 // Command line: positional arguments, options with a value, and flags.
@@ -469,6 +474,7 @@ struct Simplify_options
   double edge_length = 0; // 0: the input's mean
   double snap_distance = 1;
   bool quiet = false;
+  bool report = false; // also write report.html
 };
 
 Simplify_options simplify_options(const Arguments& args)
@@ -497,6 +503,10 @@ Simplify_options simplify_options(const Arguments& args)
   o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
   if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
   o.quiet = args.flag("--quiet");
+  o.report = args.flag("--report");
+#ifndef QUAD_DOMAINS_WITH_REPORT
+  if(o.report) throw Bad_usage("this build of quad_domains has no report (configure with -DQUAD_DOMAINS_REPORT=ON)");
+#endif
   return o;
 }
 
@@ -603,11 +613,57 @@ std::string parametrization_csv(const Mesh& mesh, const QD::Quad_domain_result<M
   return os.str();
 }
 
+#ifdef QUAD_DOMAINS_WITH_REPORT
+// The report's data: the input with its separatrices before and after, the remesh, the domain
+// and the summary numbers.
+std::string report_html(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r, const std::string& title,
+                        const std::vector<std::pair<std::string, std::string>>& summary)
+{
+  namespace T = quad_domains_tool;
+  auto flatten = [](const Mesh& m, T::Report_mesh& out, auto group) {
+    std::vector<std::uint32_t> number(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
+    std::uint32_t n = 0;
+    for(auto v : m.vertices()) {
+      number[std::size_t(v)] = n++;
+      for(int k = 0; k < 3; ++k) out.points.push_back(m.point(v)[k]);
+    }
+    for(auto f : m.faces()) {
+      for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) out.quads.push_back(number[std::size_t(v)]);
+      out.groups.push_back(std::uint32_t(group(f)));
+    }
+    return number;
+  };
+  T::Report_data d;
+  d.title = title;
+  d.summary = summary;
+  const std::vector<std::uint32_t> number =
+      flatten(mesh, d.input, [&](Mesh::Face_index f) { return r.simplified_graph.patch_of_face(f); });
+  auto chains = [&](const Graph& g, std::vector<std::vector<std::uint32_t>>& out) {
+    for(const auto& sep : g.separatrices()) {
+      if(sep.halfedges.empty()) continue;
+      std::vector<std::uint32_t> c{number[std::size_t(mesh.source(sep.halfedges.front()))]};
+      for(auto h : sep.halfedges) c.push_back(number[std::size_t(mesh.target(h))]);
+      out.push_back(std::move(c));
+    }
+  };
+  chains(r.initial_graph, d.before);
+  chains(r.simplified_graph, d.after);
+  if(r.has_domain) {
+    const auto rect = r.remesh.property_map<Mesh::Face_index, std::size_t>("f:rectangle").first;
+    flatten(r.remesh, d.remesh, [&](Mesh::Face_index f) { return rect[f]; });
+    for(std::size_t i = 0; i < r.domain.number_of_rectangles(); ++i) d.rectangles.push_back(r.domain.rectangle(i).size);
+  }
+  std::ostringstream os;
+  T::write_report_html(os, d);
+  return os.str();
+}
+#endif
+
 // Runs extraction and simplification on `mesh` and writes the outputs of `simplify` into `dir`
 // (only once everything is computed, so a failure leaves nothing half-written).
 // The graphs of the result refer to `mesh`, which gets an "e:crease" property.
 QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_options& o, const fs::path& dir,
-                                               double read_seconds)
+                                               double read_seconds, const std::string& title)
 {
   const auto t0 = std::chrono::steady_clock::now();
   auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
@@ -683,6 +739,41 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
     write_text(dir / "parametrization.csv", parametrization_csv(mesh, r));
     write_mesh(dir / "remesh.obj", r.remesh);
   }
+#ifdef QUAD_DOMAINS_WITH_REPORT
+  if(o.report) {
+    std::vector<std::pair<std::string, std::string>> rows;
+    auto num = [](double x, int digits) {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(digits) << x;
+      return s.str();
+    };
+    auto pair = [](const std::string& a, const std::string& b) { return a + " \u2192 " + b; };
+    rows.push_back({"input", std::to_string(num_vertices(mesh)) + " vertices, " + std::to_string(num_faces(mesh)) + " quads, " +
+                                 std::to_string(r.initial_graph.number_of_singular_nodes()) + " singular nodes, genus " +
+                                 std::to_string(r.initial_graph.genus())});
+    rows.push_back({"patches", pair(std::to_string(r.before.patches), std::to_string(r.after.patches)) +
+                                   " (floor " + floor_text(r.initial_graph, "-") + ")"});
+    rows.push_back({"crossings", pair(std::to_string(r.before.crossings), std::to_string(r.after.crossings))});
+    rows.push_back({"energy (k = " + num(o.k, 1) + ")", pair(num(r.before.energy, 1), num(r.after.energy, 1))});
+    rows.push_back({"drift", pair(num(r.before.drift, 1), num(r.after.drift, 1))});
+    rows.push_back({"search", std::to_string(st.cycles) + " cycles, " + std::to_string(st.moves) + " moves, " +
+                                  std::to_string(st.rollbacks) + " rollbacks"});
+    if(r.has_domain) {
+      const QD::Quad_mesh_quality& q = r.remesh_quality;
+      rows.push_back({"domain", std::to_string(r.domain.number_of_rectangles()) + " rectangles, w = " + num(r.sizing.scale, 4)});
+      rows.push_back({"remesh", std::to_string(q.faces) + " quads, " + std::to_string(q.irregular_vertices) +
+                                    " irregular vertices, " + std::to_string(q.folded_quads) + " folded"});
+      rows.push_back({"right-angle deviation", num(q.angle_deviation_deg, 2) + " degrees"});
+      rows.push_back({"edge ratio", num(q.edge_ratio, 3)});
+    } else {
+      rows.push_back({"domain", "none: " + r.domain_error});
+    }
+    rows.push_back({"seconds", "extraction " + num(r.extraction_seconds, 2) + ", simplification " + num(r.simplification_seconds, 2) +
+                                   ", domain " + num(r.domain_seconds, 2) + ", parametrization " + num(r.parametrization_seconds, 2) +
+                                   ", remesh " + num(r.remesh_seconds, 2)});
+    write_text(dir / "report.html", report_html(mesh, r, title, rows));
+  }
+#endif
   write_text(dir / "summary.json", js.str());
   return r;
 }
@@ -741,10 +832,10 @@ int run_simplify(const Arguments& args)
   const Simplify_options o = simplify_options(args);
   const auto t0 = std::chrono::steady_clock::now();
   Mesh mesh = read_input(input);
-  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, seconds_since(t0));
+  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, seconds_since(t0), fs::path(input).filename().string());
   std::cout << input << ":\n" << before_after_table(r) << remesh_table(r) << "wrote " << dir.string() << "/{summary.json, "
             << "separatrices_before.obj, separatrices_after.obj, patches.ply"
-            << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << "}\n";
+            << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << (o.report ? ", report.html" : "") << "}\n";
   return 0;
 }
 
@@ -755,13 +846,16 @@ int run_demo(const Arguments& args)
   Mesh mesh;
   QD::make_twisted_cube(8, 1, mesh);
   Simplify_options o;
-  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, 0);
+#ifdef QUAD_DOMAINS_WITH_REPORT
+  o.report = true;
+#endif
+  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, 0, "Twisted cube 8/1 (the demo)");
   write_mesh(dir / "twisted_cube.off", mesh);
   std::cout << "Twisted cube, N = 8, K = 1 (the upper half turned by one grid step, as in the paper's Fig. 4),\n"
             << "8 singularities of valence 3; its separatrix graph simplified (k = 5):\n"
             << before_after_table(r) << remesh_table(r) << "wrote " << dir.string()
             << "/{twisted_cube.off, summary.json, separatrices_before.obj, separatrices_after.obj, patches.ply"
-            << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << "}\n";
+            << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << (o.report ? ", report.html" : "") << "}\n";
   return 0;
 }
 
@@ -786,7 +880,7 @@ int dispatch(int argc, char** argv)
     return run_simplify(Arguments(argc, argv, 2,
                                   {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-moves",
                                    "--time-limit", "--opening-scan", "--threads", "--edge-length"},
-                                  {"--quiet"}));
+                                  {"--quiet", "--report"}));
   if(command == "generate")
     return run_generate(
         Arguments(argc, argv, 2, {"-o", "--size", "--twist", "--u", "--v", "--shift", "--collapse", "--nx", "--ny", "--hole"}, {}));

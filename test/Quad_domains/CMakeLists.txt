@@ -37,3 +37,15 @@ if(DOXYGEN_EXECUTABLE)
            COMMAND "${CMAKE_COMMAND}" "-DDOXYGEN=${DOXYGEN_EXECUTABLE}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
                    "-DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/documentation" -P "${CMAKE_CURRENT_SOURCE_DIR}/documentation_test.cmake")
 endif()
+
+# The report in headless Chromium (Debian's chromium), when the report is built and Chromium
+# is there; .ci/run installs it so that CI always runs this.
+find_program(CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(QUAD_DOMAINS_REPORT AND QUAD_DOMAINS_BUILD_TOOL AND CHROMIUM_EXECUTABLE)
+  add_test(NAME report_in_browser
+           COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:quad_domains>" "-DCHROMIUM=${CHROMIUM_EXECUTABLE}"
+                   "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/report_test" -P "${CMAKE_CURRENT_SOURCE_DIR}/report_test.cmake")
+  set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)
+elseif(DEFINED ENV{CI})
+  message(FATAL_ERROR "CI: Chromium not found, so the report's browser test cannot run (.ci/run installs it)")
+endif()

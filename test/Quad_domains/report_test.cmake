@@ -1,0 +1,51 @@
+# The report in a real browser: the tool writes report.html for a generated mesh, headless
+# Chromium runs its scripts (WebGL through SwiftShader) and dumps the page, whose body then says
+# how many views there are and how many pixels each drew; no script error may occur. A screenshot
+# is kept beside the report for people to look at.
+# cmake -DTOOL=... -DCHROMIUM=... -DWORK_DIR=... -P this
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${TOOL}" generate twisted-cube --size 8 --twist 1 -o "${WORK_DIR}/cube.off" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "generate failed (exit ${rc})")
+endif()
+execute_process(COMMAND "${TOOL}" simplify "${WORK_DIR}/cube.off" -o "${WORK_DIR}/out" --report --quiet RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/out/report.html")
+  message(FATAL_ERROR "simplify --report failed (exit ${rc})")
+endif()
+set(browser "${CHROMIUM}" --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader
+            --hide-scrollbars --window-size=1500,1300 --virtual-time-budget=10000)
+execute_process(COMMAND ${browser} --dump-dom "file://${WORK_DIR}/out/report.html"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE dom ERROR_VARIABLE log TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "chromium failed (exit ${rc}):\n${log}")
+endif()
+string(REGEX MATCH "<body[^>]*>" body "${dom}")
+message(STATUS "the page's body: ${body}")
+string(REGEX MATCH "data-views=\"([0-9]+)\"" _ "${body}")
+set(views "${CMAKE_MATCH_1}")
+string(REGEX MATCH "data-drawn=\"([0-9,]*)\"" _ "${body}")
+set(drawn "${CMAKE_MATCH_1}")
+string(REGEX MATCH "data-errors=\"([0-9]+)\"" _ "${body}")
+set(errors "${CMAKE_MATCH_1}")
+if(NOT views EQUAL 3)
+  message(FATAL_ERROR "expected 3 views, the page reports '${views}' (its scripts did not run to the end?)\n${log}")
+endif()
+if(NOT errors STREQUAL "0")
+  string(REGEX MATCH "<p id=\"status\">[^<]*" status "${dom}")
+  message(FATAL_ERROR "script errors in the page: ${status}")
+endif()
+# Each view drew the mesh: a tenth of its pixels at least are not the background.
+string(REPLACE "," ";" drawn "${drawn}")
+foreach(n IN LISTS drawn)
+  if(n LESS 20000)
+    message(FATAL_ERROR "a view drew only ${n} pixels (all: ${drawn})")
+  endif()
+endforeach()
+execute_process(COMMAND ${browser} "--screenshot=${WORK_DIR}/out/report.png" "file://${WORK_DIR}/out/report.html"
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET TIMEOUT 120)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/out/report.png")
+  message(FATAL_ERROR "chromium could not take the screenshot (exit ${rc})")
+endif()
+file(SIZE "${WORK_DIR}/out/report.png" png_size)
+message(STATUS "3 views drawn (${drawn} pixels), no script error; screenshot ${WORK_DIR}/out/report.png (${png_size} bytes)")
