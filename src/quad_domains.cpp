@@ -682,6 +682,17 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
     if(r.openings > 0) std::cerr << ", opening " << r.openings_tried << "/" << r.openings << " led nowhere";
     std::cerr << ", " << r.seconds << " s\n" << std::defaultfloat;
   };
+  // The smoothing runs twice, before and after the domain is sized again from its map (Sec. 4.6).
+  std::size_t smoothing_run = 0;
+  double smoothing_print = -1;
+  auto smoothing_progress = [&](const QD::Smoothing_progress& p) {
+    if(p.pass == 1) ++smoothing_run, smoothing_print = -1;
+    if(quiet || p.seconds - smoothing_print < 0.5) return;
+    smoothing_print = p.seconds;
+    std::cerr << "smooth (" << (smoothing_run == 1 ? "first" : "after resizing") << "): pass " << p.pass << " of at most "
+              << p.passes << ", energy " << std::setprecision(6) << p.energy << ", " << std::fixed << std::setprecision(1)
+              << p.seconds << " s\n" << std::defaultfloat;
+  };
   const auto np = QD::parameters::drift_weight(o.k)
                       .feature_handling(o.features)
                       .edge_is_constrained_map(crease)
@@ -692,7 +703,8 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .number_of_threads(o.threads)
                       .target_edge_length(o.edge_length)
                       .snapping_distance(o.snap_distance)
-                      .progress(std::function<void(const QD::Cycle_report&)>(progress));
+                      .progress(std::function<void(const QD::Cycle_report&)>(progress))
+                      .smoothing_progress(std::function<void(const QD::Smoothing_progress&)>(smoothing_progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
   const double total = seconds_since(t0) + read_seconds;
 
@@ -798,8 +810,7 @@ std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
   row("drift", num(r.before.drift), num(r.after.drift));
   os << "  floor (S + A - 2c + 2g): " << floor_text(r.initial_graph, "- (not closed)") << ";  cycles " << r.simplification.cycles
      << ", moves " << r.simplification.moves << ", rollbacks " << r.simplification.rollbacks
-     << (r.simplification.budget_exhausted ? ", stopped by the budget" : "") << ";  " << std::fixed
-     << std::setprecision(2) << r.extraction_seconds + r.simplification_seconds << " s\n";
+     << (r.simplification.budget_exhausted ? ", stopped by the budget" : "") << '\n';
   return os.str();
 }
 
@@ -814,7 +825,7 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
   os << "  domain: " << r.domain.number_of_rectangles() << " rectangles; remesh: " << q.faces << " quads, "
      << q.irregular_vertices << " irregular vertices, " << std::fixed << std::setprecision(2) << q.angle_deviation_deg
      << " deg from right angles, edge ratio " << std::setprecision(3) << q.edge_ratio << ", " << q.folded_quads
-     << " folded; " << std::setprecision(2) << r.domain_seconds + r.parametrization_seconds + r.remesh_seconds << " s\n";
+     << " folded\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";
@@ -822,6 +833,15 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
     os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)
        << r.smoothing.snap_residual << " quads";
   os << '\n';
+  return os.str();
+}
+
+std::string seconds_line(const QD::Quad_domain_result<Mesh>& r)
+{
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << "  seconds: extraction " << r.extraction_seconds << ", simplification "
+     << r.simplification_seconds << ", domain " << r.domain_seconds << ", parametrization " << r.parametrization_seconds
+     << ", remesh " << r.remesh_seconds << '\n';
   return os.str();
 }
 
@@ -833,7 +853,7 @@ int run_simplify(const Arguments& args)
   const auto t0 = std::chrono::steady_clock::now();
   Mesh mesh = read_input(input);
   const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, seconds_since(t0), fs::path(input).filename().string());
-  std::cout << input << ":\n" << before_after_table(r) << remesh_table(r) << "wrote " << dir.string() << "/{summary.json, "
+  std::cout << input << ":\n" << before_after_table(r) << remesh_table(r) << seconds_line(r) << "wrote " << dir.string() << "/{summary.json, "
             << "separatrices_before.obj, separatrices_after.obj, patches.ply"
             << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << (o.report ? ", report.html" : "") << "}\n";
   return 0;
@@ -853,7 +873,7 @@ int run_demo(const Arguments& args)
   write_mesh(dir / "twisted_cube.off", mesh);
   std::cout << "Twisted cube, N = 8, K = 1 (the upper half turned by one grid step, as in the paper's Fig. 4),\n"
             << "8 singularities of valence 3; its separatrix graph simplified (k = 5):\n"
-            << before_after_table(r) << remesh_table(r) << "wrote " << dir.string()
+            << before_after_table(r) << remesh_table(r) << seconds_line(r) << "wrote " << dir.string()
             << "/{twisted_cube.off, summary.json, separatrices_before.obj, separatrices_after.obj, patches.ply"
             << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << (o.report ? ", report.html" : "") << "}\n";
   return 0;

@@ -121,6 +121,12 @@ struct Quad_domain_result
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_progress}
+///     \cgalParamDescription{called after each pass of the smoothing (Sec. 4.4), which runs twice: before
+///       and after the domain is sized again from the map (Sec. 4.6)}
+///     \cgalParamType{a callable taking a `const Quad_domains::Smoothing_progress&`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_domain_point_map}
 ///     \cgalParamDescription{a property map filled with the domain point of each vertex of `mesh`}
 ///     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key and `Domain_point` as value}

@@ -627,6 +627,16 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   const std::string summary = slurp(out / "summary.json");
   EXPECT_NE(summary.find("\"remesh\": {\"vertices\": " + std::to_string(remesh.number_of_vertices())), std::string::npos) << summary;
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
+  EXPECT_TRUE(t.err.empty()) << t.err; // --quiet
+
+  // Without --quiet: the smoothing's progress on stderr (the first pass of each run at least),
+  // and the seconds of every stage in the final table.
+  const Tool_result loud = run_tool("simplify " + input.string() + " -o " + out.string());
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("smooth (first): pass 1 of at most 50, energy "), std::string::npos) << loud.err;
+  EXPECT_NE(loud.err.find("smooth (after resizing): pass 1 of at most 50, energy "), std::string::npos) << loud.err;
+  EXPECT_NE(loud.out.find("seconds: extraction "), std::string::npos) << loud.out;
+  EXPECT_NE(loud.out.find(", parametrization "), std::string::npos) << loud.out;
 }
 
 } // namespace

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -50,6 +51,16 @@ struct Smoothing_statistics
   std::size_t snapped_vertices = 0; ///< their vertices, pulled onto the sides' lines
   /// After smoothing, the largest distance (in units of the domain) of a snapped vertex to its side.
   double snap_residual = 0;
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// What `smooth_quad_domain_parametrization()` tells its `smoothing_progress` after each pass.
+struct Smoothing_progress
+{
+  std::size_t pass = 0;   ///< the pass just done, from 1
+  std::size_t passes = 0; ///< at most this many
+  double energy = 0;      ///< the energy after it
+  double seconds = 0;     ///< since the smoothing started
 };
 
 namespace internal {
@@ -124,7 +135,8 @@ private:
 ///   (Sec. 4.5), `feature_handling` (`Feature_handling::snap` or `freeze`) with the creases in
 ///   `edge_is_constrained_map`: every crease edge within `snapping_distance` (default 1 unit
 ///   of the domain) of a side and along it is pulled onto the side's line; the energy then counts
-///   their squared distances too.
+///   their squared distances too; `smoothing_progress`, a callable taking a
+///   `Smoothing_progress`, called after each pass.
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
                                                         Quad_domain_parametrization& parametrization,
@@ -253,6 +265,9 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
   stats.snapped_vertices = snaps.number_of_vertices();
   for(const Laid_triangle& l : laid) stats.flipped_before += flipped(l) ? 1 : 0;
   stats.energy.push_back(total_energy());
+  const auto start = std::chrono::steady_clock::now();
+  const auto progress = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::smoothing_progress),
+                                                           [](const Smoothing_progress&) {});
   std::vector<std::size_t> home(points.size());
   for(std::size_t v = 0; v < points.size(); ++v) home[v] = points[v].rectangle;
 
@@ -612,6 +627,8 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
     stats.partition.push_back(kinds);
     stats.free_vertices.push_back(free_count);
     stats.energy.push_back(total_energy());
+    progress(Smoothing_progress{pass + 1, passes, stats.energy.back(),
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     // Done when three passes in a row (three different partitions) gained little.
     const std::size_t last = stats.energy.size() - 1;
     if(last >= 3 && stats.energy[last - 3] - stats.energy[last] <= 3 * tolerance * stats.energy[last]) break;
