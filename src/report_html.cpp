@@ -88,6 +88,8 @@ const char* const page_script = R"JS(
 "use strict";
 const status = { views: 0, drawn: [], errors: [] };
 window.addEventListener("error", (e) => { status.errors.push(String(e.message)); publish(); });
+const console_error = console.error.bind(console); // three.js reports WebGL failures there
+console.error = (...args) => { status.errors.push(args.map(String).join(" ")); console_error(...args); };
 function publish() {
   document.body.dataset.views = String(status.views);
   document.body.dataset.drawn = status.drawn.join(",");
