@@ -36,7 +36,29 @@ struct Graph_counts
 };
 
 /// \ingroup PkgQuadDomainsRef
-/// Counts and energy (Sec. 3.2) of `graph`; `np` as for `simplify_separatrix_graph()`.
+/// Counts and energy (Sec. 3.2) of `graph`. The named parameters are those of the energy, as
+/// for `simplify_separatrix_graph()`:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{drift_weight}
+///     \cgalParamDescription{the weight `k` of the drift in the energy `k * drift + extension` (Sec. 3.2)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{5 (the paper's value)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{field_direction_map}
+///     \cgalParamDescription{one direction of the cross field per face\, against which the drift and
+///       extension of each edge are measured}
+///     \cgalParamType{a face property map of `Vector_3`: a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::face_descriptor` as key type and the `Vector_3` of the
+///       kernel of the vertex points as value type}
+///     \cgalParamDefault{the field induced by the quad edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Graph_counts count_graph(const Separatrix_graph<PolygonMesh>& graph,
                          const NamedParameters& np = CGAL::parameters::default_values())

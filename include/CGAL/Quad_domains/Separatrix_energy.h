@@ -54,8 +54,24 @@ public:
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
 
   /// Computes the terms of every edge of `mesh` for drift weight `k`; `index` must be the indices of `mesh`,
-  /// and both must outlive the object. `np`: `vertex_point_map` and `field_direction_map`, as in
-  /// `simplify_separatrix_graph()`. Edges shorter than 1/1000 of the mean length count as that long.
+  /// and both must outlive the object. Edges shorter than 1/1000 of the mean length count as that long.
+  /// The named parameters are those of `simplify_separatrix_graph()` for the energy:
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the points of the vertices of `mesh`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with
+  ///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+  ///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, mesh)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{field_direction_map}
+  ///     \cgalParamDescription{one direction of the cross field per face\, against which the drift and
+  ///       extension of each edge are measured}
+  ///     \cgalParamType{a face property map of `Vector_3`: a model of `ReadablePropertyMap` with
+  ///       `boost::graph_traits<PolygonMesh>::face_descriptor` as key type and the `Vector_3` of the
+  ///       kernel of the vertex points as value type}
+  ///     \cgalParamDefault{the field induced by the quad edges}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class NamedParameters>
   Separatrix_energy(const PolygonMesh& mesh, const internal::Mesh_indices<PolygonMesh>& index, double k,
                     const NamedParameters& np)

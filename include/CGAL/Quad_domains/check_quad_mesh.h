@@ -614,7 +614,15 @@ Input_report check_quad_polygon_soup(const PointRange& points, const PolygonRang
 /// Checks a polygon mesh with the same checks as `check_quad_polygon_soup()`:
 /// vertex `i` is the `i`-th of `vertices(mesh)`, face `j` the `j`-th of
 /// `faces(mesh)` (for a `Surface_mesh` without removed elements, their index).
-/// Named parameter: `vertex_point_map`.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `mesh`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a point with `x()`\,
+///       `y()` and `z()` (any CGAL `Point_3`) as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Input_report check_quad_mesh(const PolygonMesh& mesh,
                              const NamedParameters& np = CGAL::parameters::default_values())

@@ -46,10 +46,16 @@ trace_chain(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, co
 /// the grid lines back to it (`Node_kind::anchor`).
 ///
 /// \param mesh a quad mesh, checked with `check_quad_mesh()`
-/// \param np optional named parameters among:
-///   - `edge_is_constrained_map`: a readable edge property map of `bool` marking creases;
-///     separatrices whose every edge is marked are tagged `on_crease` (Sec. 3.7).
-///     Default: no crease.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{a property map marking the creases; separatrices whose every edge
+///       is marked are tagged `on_crease` (Sec. 3.7)}
+///     \cgalParamType{a readable edge property map: a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::edge_descriptor` as key type and `bool` as value type}
+///     \cgalParamDefault{no crease: a constant map whose value is `false`
+///       (`CGAL::Static_boolean_property_map<edge_descriptor\, false>`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
                                                        const NamedParameters& np = CGAL::parameters::default_values())

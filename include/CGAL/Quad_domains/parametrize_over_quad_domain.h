@@ -49,7 +49,14 @@ struct Quad_domain_parametrization
 /// \ingroup PkgQuadDomainsRef
 /// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized).
 /// Throws `std::runtime_error` naming the patch where the parameterizer fails.
-/// \param np optional `vertex_point_map`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
                                                          const Quad_domain& domain,

@@ -31,7 +31,14 @@ namespace Quad_domains {
 /// rectangle they sample). A sample that falls in no triangle (next to a fold of the
 /// parametrization) takes the nearest point of the nearest one, within half a unit; throws
 /// `std::runtime_error` when there is none, leaving `remesh` as it was.
-/// \param np optional `vertex_point_map` of the mesh of `graph`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class Point_3, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
                         const Quad_domain_parametrization& parametrization, CGAL::Surface_mesh<Point_3>& remesh,

@@ -15,8 +15,29 @@ namespace CGAL {
 namespace Quad_domains {
 
 /// \ingroup PkgQuadDomainsRef
-/// Measures the separatrices of `graph` with the energy of Sec. 3.2 (`drift_weight`,
-/// `field_direction_map` and `vertex_point_map` as in `simplify_separatrix_graph()`).
+/// Measures the separatrices of `graph` with the energy of Sec. 3.2.
+/// The named parameters are those of the energy, as in `simplify_separatrix_graph()`:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{drift_weight}
+///     \cgalParamDescription{the weight `k` of the drift in the energy `k * drift + extension` (Sec. 3.2)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{5 (the paper's value)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{field_direction_map}
+///     \cgalParamDescription{one direction of the cross field per face\, against which the drift and
+///       extension of each edge are measured}
+///     \cgalParamType{a face property map of `Vector_3`: a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::face_descriptor` as key type and the `Vector_3` of the
+///       kernel of the vertex points as value type}
+///     \cgalParamDefault{the field induced by the quad edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>& graph,
                                             const NamedParameters& np = CGAL::parameters::default_values())
@@ -38,29 +59,107 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 /// rejected. The singular nodes and their ports stay as they are, and so do the separatrices
 /// along the boundary. `graph` is replaced by the simplified graph.
 ///
-/// \param np optional named parameters (from `CGAL::Quad_domains::parameters`) among:
-///   - `drift_weight`: `k`, default 5 (the paper's value)
-///   - `feature_handling`: `Feature_handling::freeze` keeps every separatrix lying on creases
-///     (Sec. 3.7); default `none`
-///   - `edge_is_constrained_map`: the creases, as given to `extract_separatrix_graph()`
-///   - `field_direction_map`: a face property map of `Vector_3`, one direction of the cross
-///     field per face; default: the field induced by the quad edges
-///   - `vertex_point_map`: default the mesh's points
-///   - `moves_per_cycle`: moves the search of one cycle may perform before it gives up, default 200
-///   - `max_moves`, `time_limit` (seconds): budgets for the whole run; when one runs out the
-///     current cycle is undone and the last consistent graph is kept (`budget_exhausted`)
-///   - `opening_scan`: `Opening_scan::restart` (default) or `resume`
-///   - `configuration_memory`: `Configuration_memory::whole_run` (default) or `per_cycle`
-///   - `retry_unchanged_openings`: `false` (default) skips an opening move that failed before
-///     until a successful cycle changes a separatrix where its searches looked; `true` retries
-///     every opening in every scan
-///   - `candidate_enumeration`: `Candidate_enumeration::corridors` (default, Sec. 3.5) or
-///     `mesh_search`, the slower reference that finds the same moves
-///   - `number_of_threads`: 1, or 2 (default where the machine has two cores or more) to run
-///     the path searches from the two open ports side by side; the result is the same
-///   - `cycle_visitor`: called after each successful cycle with the halfedge chains of the
-///     separatrices and a `Cycle_report`
-///   - `progress`: called after each successful cycle with a `Cycle_report`
+/// The named parameters come from `CGAL::Quad_domains::parameters`:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{drift_weight}
+///     \cgalParamDescription{the weight `k` of the drift in the energy `k * drift + extension` (Sec. 3.2)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{5 (the paper's value)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_handling}
+///     \cgalParamDescription{`Feature_handling::freeze` keeps every separatrix lying on creases
+///       (Sec. 3.7); with `none` or `snap` they may be deleted like any other}
+///     \cgalParamType{`Feature_handling`}
+///     \cgalParamDefault{`Feature_handling::none`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{the creases\, as given to `extract_separatrix_graph()`; the separatrices
+///       of the simplified graph whose every edge is marked are tagged `on_crease`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::edge_descriptor` as key type and `bool` as value type}
+///     \cgalParamDefault{no crease: a constant map whose value is `false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{field_direction_map}
+///     \cgalParamDescription{one direction of the cross field per face\, against which the drift and
+///       extension of each edge are measured (Sec. 3.2)}
+///     \cgalParamType{a face property map of `Vector_3`: a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::face_descriptor` as key type and the `Vector_3` of the
+///       kernel of the vertex points as value type}
+///     \cgalParamDefault{the field induced by the quad edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{moves_per_cycle}
+///     \cgalParamDescription{the moves the search of one cycle may perform before it gives up}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{200}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_moves}
+///     \cgalParamDescription{a budget of moves for the whole run; when it runs out the current cycle
+///       is undone and the last consistent graph is kept (`Simplification_statistics::budget_exhausted`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{no limit (`std::numeric_limits<std::size_t>::max()`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{time_limit}
+///     \cgalParamDescription{a budget of time for the whole run\, in seconds; when it runs out the
+///       current cycle is undone and the last consistent graph is kept
+///       (`Simplification_statistics::budget_exhausted`)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{no limit (`std::numeric_limits<double>::infinity()`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{opening_scan}
+///     \cgalParamDescription{where the scan of opening moves starts after a successful cycle:
+///       `Opening_scan::restart` or `Opening_scan::resume`}
+///     \cgalParamType{`Opening_scan`}
+///     \cgalParamDefault{`Opening_scan::restart`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{configuration_memory}
+///     \cgalParamDescription{which configurations a move is compared against (Sec. 3.6):
+///       `Configuration_memory::whole_run` or `Configuration_memory::per_cycle`}
+///     \cgalParamType{`Configuration_memory`}
+///     \cgalParamDefault{`Configuration_memory::whole_run`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{retry_unchanged_openings}
+///     \cgalParamDescription{`false` skips an opening move that failed before until a successful
+///       cycle changes a separatrix where its searches looked; `true` retries every opening in
+///       every scan}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{candidate_enumeration}
+///     \cgalParamDescription{how the moves from an open port are enumerated:
+///       `Candidate_enumeration::corridors` (Sec. 3.5) or `Candidate_enumeration::mesh_search`\,
+///       the slower reference that finds the same moves}
+///     \cgalParamType{`Candidate_enumeration`}
+///     \cgalParamDefault{`Candidate_enumeration::corridors`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{1\, or 2 to run the path searches from the two open ports side by side
+///       (any value above 1 acts as 2); the result is the same}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{2 where the machine has two cores or more
+///       (`std::thread::hardware_concurrency() > 1`)\, else 1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{cycle_visitor}
+///     \cgalParamDescription{called after each successful cycle with the halfedge chains of the
+///       separatrices and a `Cycle_report`}
+///     \cgalParamType{a callable convertible to
+///       `std::function<void(const std::vector<std::vector<halfedge_descriptor>>&\, const Cycle_report&)>`\,
+///       with `halfedge_descriptor` that of `PolygonMesh`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress}
+///     \cgalParamDescription{called after each successful cycle with a `Cycle_report`\, and also after
+///       each opening move that led nowhere (then with `Cycle_report::openings_tried` and
+///       `Cycle_report::openings` of the current scan)}
+///     \cgalParamType{a callable convertible to `std::function<void(const Cycle_report&)>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh>& graph,
                                                     const NamedParameters& np = CGAL::parameters::default_values())

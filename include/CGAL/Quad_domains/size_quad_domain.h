@@ -103,8 +103,15 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
 
 /// \ingroup PkgQuadDomainsRef
 /// The length of each rectangle side of `domain` on the surface: the length of its arc in the
-/// mesh of `graph` (`side_lengths[4 * rectangle + side]`), with the points of
-/// `vertex_point_map` (default: the mesh's points).
+/// mesh of `graph` (`side_lengths[4 * rectangle + side]`).
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`\, with which the arcs are measured}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separatrix_graph<PolygonMesh>& graph,
                                          const NamedParameters& np = CGAL::parameters::default_values())
@@ -126,6 +133,14 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 /// stretch along that direction of the triangles mapped into the rectangle alone (weighted by their area
 /// in the domain). Sizing again from these (Sec. 4.6) follows the parametrization as the
 /// smoothing moved it, instead of the separatrices' staircases on the mesh.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`\, with which the stretch is measured}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Quad_domain_parametrization& parametrization,
                                               const Separatrix_graph<PolygonMesh>& graph,

@@ -131,12 +131,39 @@ private:
 /// Smooths `parametrization` (from `parametrize_over_quad_domain()` on the same graph and
 /// domain) in `passes` passes at most, stopping earlier when three passes in a row lower the
 /// energy by less than `tolerance` times it each, on average. Updates its vertex points.
-/// \param np optional `vertex_point_map` of the mesh of `graph`; and, for feature snapping
-///   (Sec. 4.5), `feature_handling` (`Feature_handling::snap` or `freeze`) with the creases in
-///   `edge_is_constrained_map`: every crease edge within `snapping_distance` (default 1 unit
-///   of the domain) of a side and along it is pulled onto the side's line; the energy then counts
-///   their squared distances too; `smoothing_progress`, a callable taking a
-///   `Smoothing_progress`, called after each pass.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_handling}
+///     \cgalParamDescription{feature snapping (Sec. 4.5) is on with `Feature_handling::snap` or
+///       `Feature_handling::freeze`\, with the creases in `edge_is_constrained_map`: every crease
+///       edge within `snapping_distance` of a side and along it is pulled onto the side's line;
+///       the energy then counts their squared distances too}
+///     \cgalParamType{`Feature_handling`}
+///     \cgalParamDefault{`Feature_handling::none` (no snapping)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{the creases\, for feature snapping (see `feature_handling`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::edge_descriptor` as key type and `bool` as value type}
+///     \cgalParamDefault{no crease: a constant map whose value is `false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{snapping_distance}
+///     \cgalParamDescription{how far from a side\, in units of the domain\, a crease edge along it is
+///       pulled onto the side's line (see `feature_handling`)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{1 (one unit of the domain)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_progress}
+///     \cgalParamDescription{called after each pass}
+///     \cgalParamType{a callable taking a `const Smoothing_progress&`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
                                                         Quad_domain_parametrization& parametrization,

@@ -23,7 +23,14 @@ namespace Quad_domains {
 /// Coordinates are written in the shortest form that reads back to the same `double`, so a
 /// file written with fewer digits gets its own numbers back.
 ///
-/// \param np optional `vertex_point_map`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh of `graph`\, the coordinates written}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns `os.good()` after writing
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 bool write_separatrices_OBJ(std::ostream& os, const Separatrix_graph<PolygonMesh>& graph,
