@@ -107,6 +107,8 @@ const std::map<std::string, std::string> command_help = {
      "                        --features freeze or snap; creases are not computed otherwise)\n"
      "  --snap-distance D     how far from a side (in quads of the remesh) a crease edge is pulled\n"
      "                        onto it (default 1)\n"
+     "  --no-unfold           keep every sample of the remesh at its integer point, even where four of\n"
+     "                        them make a folded quad (by default such samples move a little to unfold it)\n"
      "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200)\n"
      "  --max-moves N         budget of moves for the whole run (default: none)\n"
      "  --time-limit S        budget of seconds for the simplification (default: none)\n"
@@ -475,6 +477,7 @@ struct Simplify_options
   double snap_distance = 1;
   bool quiet = false;
   bool report = false; // also write report.html
+  bool unfold = true;  // move samples of folded quads (--no-unfold: keep integer points)
 };
 
 Simplify_options simplify_options(const Arguments& args)
@@ -502,6 +505,7 @@ Simplify_options simplify_options(const Arguments& args)
   if(!args.value("--edge-length").empty() && !(o.edge_length > 0)) throw Bad_usage("--edge-length must be positive");
   o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
   if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
+  o.unfold = !args.flag("--no-unfold");
   o.quiet = args.flag("--quiet");
   o.report = args.flag("--report");
 #ifndef QUAD_DOMAINS_WITH_REPORT
@@ -574,7 +578,7 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
   os << std::setprecision(10) << "{\"vertices\": " << q.vertices << ", \"faces\": " << q.faces
      << ", \"irregular_vertices\": " << q.irregular_vertices << ", \"angle_deviation_deg\": " << q.angle_deviation_deg
      << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads
-     << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
+     << ", \"moved_samples\": " << r.remeshing.moved_samples << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
   return os.str();
 }
 
@@ -703,6 +707,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .number_of_threads(o.threads)
                       .target_edge_length(o.edge_length)
                       .snapping_distance(o.snap_distance)
+                      .unfold_quads(o.unfold)
                       .progress(std::function<void(const QD::Cycle_report&)>(progress))
                       .smoothing_progress(std::function<void(const QD::Smoothing_progress&)>(smoothing_progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
@@ -825,7 +830,7 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
   os << "  domain: " << r.domain.number_of_rectangles() << " rectangles; remesh: " << q.faces << " quads, "
      << q.irregular_vertices << " irregular vertices, " << std::fixed << std::setprecision(2) << q.angle_deviation_deg
      << " deg from right angles, edge ratio " << std::setprecision(3) << q.edge_ratio << ", " << q.folded_quads
-     << " folded\n";
+     << " folded (" << r.remeshing.moved_samples << " samples moved to unfold quads)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";
@@ -900,7 +905,7 @@ int dispatch(int argc, char** argv)
     return run_simplify(Arguments(argc, argv, 2,
                                   {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-moves",
                                    "--time-limit", "--opening-scan", "--threads", "--edge-length"},
-                                  {"--quiet", "--report"}));
+                                  {"--quiet", "--report", "--no-unfold"}));
   if(command == "generate")
     return run_generate(
         Arguments(argc, argv, 2, {"-o", "--size", "--twist", "--u", "--v", "--shift", "--collapse", "--nx", "--ny", "--hole"}, {}));

@@ -110,6 +110,7 @@ struct Quad_domain_result
   Quad_domain_parametrization parametrization; ///< Sec. 4.3, smoothed (Sec. 4.4)
   Smoothing_statistics smoothing;              ///< the smoothing after the final sizing; `flipped_before` and `moved_to_other_rectangle` span both runs
   CGAL::Surface_mesh<Point_3> remesh;          ///< with the face property "f:rectangle"
+  Remesh_statistics remeshing;                 ///< what the remesh did besides sampling (unfolding)
   Quad_mesh_quality remesh_quality;            ///< `measure_quad_mesh()` of `remesh`
   double domain_seconds = 0;                   ///< wall-clock time of building the domain and its first sizing, in seconds
   double parametrization_seconds = 0;          ///< of the parametrization, both smoothings and the final sizing, in seconds
@@ -148,6 +149,12 @@ struct Quad_domain_result
 ///       and after the domain is sized again from the map (Sec. 4.6)}
 ///     \cgalParamType{a callable taking a `const Quad_domains::Smoothing_progress&`}
 ///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{unfold_quads}
+///     \cgalParamDescription{whether the remesh moves samples off their integer points to unfold
+///       quads (`Quad_domains::remesh_quad_domain()`)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_domain_point_map}
 ///     \cgalParamDescription{a property map filled with the domain point of each vertex of `mesh`}
@@ -225,7 +232,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
     for(auto v : vertices(mesh)) put(map, v, r.parametrization.vertex_points[r.simplified_graph.indices()(v)]);
   }
   const auto t4 = Clock::now();
-  Quad_domains::remesh_quad_domain(r.simplified_graph, r.domain, r.parametrization, r.remesh, np);
+  r.remeshing = Quad_domains::remesh_quad_domain(r.simplified_graph, r.domain, r.parametrization, r.remesh, np);
   r.remesh_quality = Quad_domains::measure_quad_mesh(r.remesh);
   const auto t5 = Clock::now();
   r.domain_seconds = std::chrono::duration<double>(t3 - t2).count();

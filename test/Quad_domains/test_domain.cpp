@@ -22,6 +22,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <set>
@@ -509,7 +510,10 @@ Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double 
 
 TEST(Remesh, ValidOnGeneratedMeshes)
 {
-  for_each_generated_mesh([](const std::string& name, const Mesh& m) { expect_valid_remesh(name, m); });
+  for_each_generated_mesh([](const std::string& name, const Mesh& m) {
+    for(double edge_factor : {1.0, 0.5})
+      EXPECT_EQ(expect_valid_remesh(name, m, edge_factor).quality.folded_quads, 0u) << name << ", edge factor " << edge_factor;
+  });
 }
 
 TEST(Remesh, HalvingTheEdgeLengthQuadruplesTheQuads)
@@ -573,35 +577,116 @@ TEST(Remesh, SnappingPullsLostCreasesOntoSides)
   EXPECT_LT(with.rms, without.rms);
 }
 
-TEST(Remesh, ValidOnSharedMeshes)
+// The shared meshes, one test each (the largest take a minute at half the edge length).
+std::vector<std::string> shared_mesh_names()
+{
+  std::vector<std::string> names;
+  const std::string dir = ::quad_domains_test::shared_quad_dir();
+  if(!dir.empty())
+    for(const auto& file : sorted_files(dir)) names.push_back(file.filename().string());
+  if(names.empty()) names.push_back(""); // one test, which skips (or fails in CI)
+  return names;
+}
+
+class Remesh_shared_mesh : public ::testing::TestWithParam<std::string>
+{};
+
+// Every property of the remesh, at the default density and at half the edge length (about four
+// times the quads).
+TEST_P(Remesh_shared_mesh, ValidAtTwoDensities)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
-  for(const auto& file : sorted_files(dir)) {
-    Mesh m;
-    ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
-    const std::string name = file.filename().string();
-    const Remesh_check c = expect_valid_remesh(name, m);
-    EXPECT_LE(c.rms, 0.005) << file;
-    // Open (issue 4): with default settings the pipeline knows no crease, and fandisk's quads
-    // cut its sharp creases, 2.4 % of the diagonal away at most; given its creases (below) it
-    // meets 2 %.
-    EXPECT_LE(c.max, name == "fandisk_quad.off" ? 0.025 : 0.02) << file;
-    if(name == "fandisk_quad.off") {
-      Crease_map creases = m.add_property_map<edge_descriptor, bool>("e:crease", false).first;
-      CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30, creases);
-      const Remesh_check frozen = expect_valid_remesh(name + ", creases frozen", m, 1.0, &creases, QD::Feature_handling::freeze);
-      EXPECT_LE(frozen.rms, 0.005);
-      EXPECT_LE(frozen.max, 0.02);
-      EXPECT_LE(frozen.quality.angle_deviation_deg, 10.0);
-      EXPECT_GE(frozen.quality.edge_ratio, 0.60);
-    }
-    // Open (issue 4): joint's one folded quad lies in a strip whose side class ties arcs of 0.7
-    // and 10.8 mean edge lengths (Domain_sizing::class_spreads); no other mesh may fold.
-    EXPECT_LE(c.quality.folded_quads, name == "joint_quad.obj" ? 1u : 0u) << file;
-    // The paper's Table 1: 3.7 to 10.2 degrees, 0.60 to 0.70.
-    EXPECT_LE(c.quality.angle_deviation_deg, 10.0) << file;
-    EXPECT_GE(c.quality.edge_ratio, 0.60) << file;
+  const std::string name = GetParam();
+  const std::string file = (std::filesystem::path(dir) / name).string();
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(file, m).has_errors());
+  const Remesh_check c = expect_valid_remesh(name, m);
+  EXPECT_LE(c.rms, 0.005) << file;
+  // Open (issue 4): with default settings the pipeline knows no crease, and fandisk's quads
+  // cut its sharp creases, 2.4 % of the diagonal away at most; given its creases (below) it
+  // meets 2 %.
+  EXPECT_LE(c.max, name == "fandisk_quad.off" ? 0.025 : 0.02) << file;
+  if(name == "fandisk_quad.off") {
+    Crease_map creases = m.add_property_map<edge_descriptor, bool>("e:crease", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30, creases);
+    const Remesh_check frozen = expect_valid_remesh(name + ", creases frozen", m, 1.0, &creases, QD::Feature_handling::freeze);
+    EXPECT_LE(frozen.rms, 0.005);
+    EXPECT_LE(frozen.max, 0.02);
+    EXPECT_LE(frozen.quality.angle_deviation_deg, 10.0);
+    EXPECT_GE(frozen.quality.edge_ratio, 0.60);
+    m.remove_property_map(creases);
   }
+  EXPECT_EQ(c.quality.folded_quads, 0u) << file;
+  // The paper's Table 1: 3.7 to 10.2 degrees, 0.60 to 0.70.
+  EXPECT_LE(c.quality.angle_deviation_deg, 10.0) << file;
+  EXPECT_GE(c.quality.edge_ratio, 0.60) << file;
+
+  const Remesh_check fine = expect_valid_remesh(name + ", half the edge length", m, 0.5);
+  ASSERT_GT(c.faces, 0u);
+  const double ratio = double(fine.faces) / double(c.faces);
+  EXPECT_GT(ratio, 2.5) << file;
+  EXPECT_LT(ratio, 6.0) << file;
+  EXPECT_EQ(fine.quality.folded_quads, 0u) << file;
+  EXPECT_LE(fine.quality.angle_deviation_deg, 10.0) << file;
+  EXPECT_GE(fine.quality.edge_ratio, 0.60) << file;
+  EXPECT_LE(fine.rms, 0.005) << file;
+  // Open (issue 4), as above: here 2.9 % away at most.
+  EXPECT_LE(fine.max, name == "fandisk_quad.off" ? 0.03 : 0.02) << file;
+}
+
+INSTANTIATE_TEST_SUITE_P(Remesh, Remesh_shared_mesh, ::testing::ValuesIn(shared_mesh_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string s = info.param.empty() ? "no_shared_data" : info.param;
+                           for(char& c : s)
+                             if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return s;
+                         });
+
+// Where the map stretches unevenly within a unit square, four samples at integer points can
+// make a folded quad; the remesh then moves samples of such quads a little, on the surface. The
+// helical torus's domain has rectangles whose opposite sides are 10 and 1 mean edges long.
+TEST(Remesh, UnfoldingMovesSamplesOnTheSurface)
+{
+  Mesh m;
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, m);
+  const auto at_integers = CGAL::simplify_quad_domain(m, QD::parameters::unfold_quads(false));
+  const auto unfolded = CGAL::simplify_quad_domain(m);
+  ASSERT_TRUE(at_integers.has_domain && unfolded.has_domain);
+  EXPECT_GT(at_integers.remesh_quality.folded_quads, 0u);
+  EXPECT_EQ(at_integers.remeshing.moved_samples, 0u);
+  EXPECT_EQ(unfolded.remesh_quality.folded_quads, 0u);
+  EXPECT_GT(unfolded.remeshing.moved_samples, 0u);
+  std::cout << "helical torus: " << at_integers.remesh_quality.folded_quads << " folded quads at integer points, "
+            << unfolded.remesh_quality.folded_quads << " after moving " << unfolded.remeshing.moved_samples << " samples\n";
+
+  // The same quads, on the same vertices; only the moved ones elsewhere, and all on the surface.
+  const Mesh& a = at_integers.remesh;
+  const Mesh& b = unfolded.remesh;
+  ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  ASSERT_EQ(a.number_of_faces(), b.number_of_faces());
+  std::size_t other_quads = 0;
+  for(auto f : a.faces()) {
+    std::vector<std::size_t> x, y;
+    for(auto v : CGAL::vertices_around_face(a.halfedge(f), a)) x.push_back(std::size_t(v));
+    for(auto v : CGAL::vertices_around_face(b.halfedge(f), b)) y.push_back(std::size_t(v));
+    other_quads += x == y ? 0 : 1;
+  }
+  EXPECT_EQ(other_quads, 0u);
+  std::size_t moved = 0;
+  for(auto v : a.vertices()) moved += a.point(v) == b.point(v) ? 0 : 1;
+  EXPECT_EQ(moved, unfolded.remeshing.moved_samples);
+  // On the triangles of M (each quad split along the diagonal the parametrization used).
+  const auto by_index = unfolded.simplified_graph.indices().vertices_by_index(m);
+  std::vector<K::Triangle_3> surface;
+  for(const auto& t : unfolded.parametrization.triangles)
+    surface.emplace_back(m.point(by_index[t.vertices[0]]), m.point(by_index[t.vertices[1]]), m.point(by_index[t.vertices[2]]));
+  double farthest = 0;
+  for(auto v : b.vertices()) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const auto& t : surface) nearest = (std::min)(nearest, CGAL::squared_distance(b.point(v), t));
+    farthest = (std::max)(farthest, std::sqrt(nearest));
+  }
+  EXPECT_LT(farthest, 1e-9 * mean_edge_length(m));
 }
 
 TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
@@ -626,6 +711,7 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(domain.find("\"rectangles\""), std::string::npos);
   const std::string summary = slurp(out / "summary.json");
   EXPECT_NE(summary.find("\"remesh\": {\"vertices\": " + std::to_string(remesh.number_of_vertices())), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
   EXPECT_TRUE(t.err.empty()) << t.err; // --quiet
 

@@ -13,9 +13,33 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace CGAL {
 namespace Quad_domains {
+namespace internal {
+
+// How far the quad p[0..3] is from folding: the least, over its corners, of the sine of the
+// corner's turn against the quad's normal (Newell's). Not positive: folded (a bow tie, a reflex
+// corner) or degenerate.
+template <class Point>
+double quad_corner_turn(const std::array<Point, 4>& p)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  Vector normal = NULL_VECTOR;
+  for(int i = 0; i < 4; ++i) normal = normal + CGAL::cross_product(p[i] - CGAL::ORIGIN, p[(i + 1) % 4] - CGAL::ORIGIN);
+  const double n = std::sqrt(CGAL::to_double(normal.squared_length()));
+  double turn = 1;
+  for(int i = 0; i < 4; ++i) {
+    const Vector a = p[(i + 1) % 4] - p[i], b = p[(i + 3) % 4] - p[i];
+    const double lengths = n * std::sqrt(CGAL::to_double(a.squared_length()) * CGAL::to_double(b.squared_length()));
+    if(!(lengths > 0)) return 0;
+    turn = (std::min)(turn, CGAL::to_double(CGAL::cross_product(a, b) * normal) / lengths);
+  }
+  return turn;
+}
+
+} // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
 /// The quality of a quad mesh, as `measure_quad_mesh()` finds it (the paper's Table 1).
@@ -56,10 +80,7 @@ Quad_mesh_quality measure_quad_mesh(const PolygonMesh& mesh)
     }
     if(n != 4) continue;
     ++quads;
-    Vector normal = NULL_VECTOR; // Newell
-    for(int i = 0; i < 4; ++i) normal = normal + CGAL::cross_product(p[i] - CGAL::ORIGIN, p[(i + 1) % 4] - CGAL::ORIGIN);
     double shortest = std::numeric_limits<double>::infinity(), longest = 0;
-    bool folded = false;
     for(int i = 0; i < 4; ++i) {
       const Vector a = p[(i + 1) % 4] - p[i], b = p[(i + 3) % 4] - p[i];
       const double la = std::sqrt(CGAL::to_double(a.squared_length())), lb = std::sqrt(CGAL::to_double(b.squared_length()));
@@ -72,10 +93,9 @@ Quad_mesh_quality measure_quad_mesh(const PolygonMesh& mesh)
         angles += 90.0;
       }
       ++corners;
-      if(!(CGAL::to_double(CGAL::cross_product(a, b) * normal) > 0)) folded = true;
     }
     ratios += longest > 0 ? shortest / longest : 0.0;
-    q.folded_quads += folded ? 1 : 0;
+    q.folded_quads += internal::quad_corner_turn(p) > 0 ? 0 : 1;
   }
   q.angle_deviation_deg = corners > 0 ? angles / double(corners) : 0.0;
   q.edge_ratio = quads > 0 ? ratios / double(quads) : 0.0;

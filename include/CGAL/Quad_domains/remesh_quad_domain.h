@@ -2,12 +2,15 @@
 // located in the parametrized triangles and interpolated on the surface. Samples on a side are
 // made once for both rectangles and those at a corner once at the node, so the remesh is
 // watertight and pure quad, and its irregular vertices are the domain's corners of valence
-// other than 4.
+// other than 4. Samples of folded quads are then moved within their unit cell until the quads
+// unfold.
 #ifndef CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 
 #include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/Quad_domain.h>
+#include <CGAL/Quad_domains/internal/Parametrization_locator.h>
+#include <CGAL/Quad_domains/measure_quad_mesh.h>
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -25,13 +28,153 @@ namespace CGAL {
 namespace Quad_domains {
 
 /// \ingroup PkgQuadDomainsRef
+/// What `remesh_quad_domain()` did besides sampling.
+struct Remesh_statistics
+{
+  /// Samples moved off their integer point (within 0.45 units of it along u and v, maybe
+  /// across a side; never those at corners) to unfold the quads around them.
+  std::size_t moved_samples = 0;
+};
+
+namespace internal {
+
+// A sample of the remesh: the integer point of a rectangle it was made at, and how far it has
+// moved from there (which may take it across a side). Samples at corners stay there.
+struct Sample_site
+{
+  std::size_t rectangle = 0;
+  double i = 0, j = 0;
+  double du = 0, dv = 0;
+  bool fixed = false;
+};
+
+// Moves samples of folded quads within 0.45 units of their integer point (across a side if
+// need be), on the surface as the parametrization places them, so that the quads around them
+// unfold: each such sample in turn goes to the
+// position of a small pattern around it with the fewest folded quads around it, then the
+// widest least corner turn (measure_quad_mesh()'s fold test), if that is better than where it
+// is. The samples tried are those of folded quads, then also those of the quads around them
+// when no move helps. Returns the number of samples moved.
+template <class Remesh, class Hit, class SurfacePoint>
+std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator, std::vector<Sample_site>& site,
+                         std::vector<Hit>& hit, const SurfacePoint& surface_point)
+{
+  typedef typename Remesh::Vertex_index Vertex;
+  typedef typename Remesh::Face_index Face;
+  typedef typename Remesh::Point Point;
+  auto turn = [&](Face f) {
+    std::array<Point, 4> p;
+    std::size_t n = 0;
+    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[n++ % 4] = mesh.point(v);
+    return quad_corner_turn(p);
+  };
+  // Fewer folded quads around v, then a wider least turn.
+  auto around = [&](Vertex v) {
+    std::pair<std::size_t, double> s{0, 1};
+    for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
+      if(f == Remesh::null_face()) continue;
+      const double t = turn(f);
+      s.first += t > 0 ? 0 : 1;
+      s.second = (std::min)(s.second, t);
+    }
+    return s;
+  };
+  auto better = [](const std::pair<std::size_t, double>& a, const std::pair<std::size_t, double>& b) {
+    return a.first < b.first || (a.first == b.first && a.second > b.second + 1e-12);
+  };
+  const double reach = 0.45, steps[] = {0.1, 0.05, 0.025};
+  const double s2 = std::sqrt(0.5);
+  const double directions[8][2] = {{1, 0}, {s2, s2}, {0, 1}, {-s2, s2}, {-1, 0}, {-s2, -s2}, {0, -1}, {s2, -s2}};
+  std::vector<char> moved(mesh.number_of_vertices(), 0);
+  unsigned ring = 0;
+  for(int sweep = 0; sweep < 50; ++sweep) {
+    std::vector<Face> folded;
+    for(Face f : mesh.faces())
+      if(!(turn(f) > 0)) folded.push_back(f);
+    if(folded.empty()) break;
+    // The samples to try: those of the folded quads, widened by `ring` rings of quads.
+    std::vector<char> tried(mesh.number_of_vertices(), 0);
+    std::vector<Vertex> todo;
+    for(Face f : folded)
+      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        if(!tried[std::size_t(v)]) {
+          tried[std::size_t(v)] = 1;
+          todo.push_back(v);
+        }
+    for(unsigned k = 0; k < ring; ++k) {
+      const std::size_t n = todo.size();
+      for(std::size_t x = 0; x < n; ++x)
+        for(Face f : CGAL::faces_around_target(mesh.halfedge(todo[x]), mesh))
+          if(f != Remesh::null_face())
+            for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+              if(!tried[std::size_t(v)]) {
+                tried[std::size_t(v)] = 1;
+                todo.push_back(v);
+              }
+    }
+    bool improved = false;
+    for(Vertex v : todo) {
+      Sample_site& s = site[std::size_t(v)];
+      if(s.fixed) continue;
+      std::pair<std::size_t, double> best = around(v);
+      Sample_site best_site = s;
+      Hit best_hit = hit[std::size_t(v)];
+      auto consider = [&](double du, double dv) {
+        Sample_site x = s;
+        x.du = (std::min)((std::max)(du, -reach), reach);
+        x.dv = (std::min)((std::max)(dv, -reach), reach);
+        if(x.du == s.du && x.dv == s.dv) return;
+        const Domain_point p = domain.settled({s.rectangle, s.i + x.du, s.j + x.dv});
+        const auto& size = domain.rectangle(p.rectangle).size;
+        if(p.u < 0 || p.v < 0 || p.u > double(size[0]) || p.v > double(size[1])) return;
+        const Hit h = locator.locate(p.rectangle, p.u, p.v);
+        if(!h.found || h.depth < -1e-9) return; // only inside the parametrized surface
+        mesh.point(v) = surface_point(h);
+        const auto score = around(v);
+        if(better(score, best)) {
+          best = score;
+          best_site = x;
+          best_hit = h;
+        }
+      };
+      // A grid over the whole reach, then finer steps around the best of it.
+      for(int a = -3; a <= 3; ++a)
+        for(int b = -3; b <= 3; ++b) consider(reach * a / 3.0, reach * b / 3.0);
+      for(double step : steps)
+        for(const auto& d : directions) consider(best_site.du + step * d[0], best_site.dv + step * d[1]);
+      mesh.point(v) = surface_point(best_hit);
+      if(best_site.du != s.du || best_site.dv != s.dv) {
+        s = best_site;
+        hit[std::size_t(v)] = best_hit;
+        moved[std::size_t(v)] = 1;
+        improved = true;
+      }
+    }
+    if(improved) ring = 0;
+    else if(++ring > 2) break;
+  }
+  return std::size_t(std::count(moved.begin(), moved.end(), char(1)));
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadDomainsRef
 /// Writes into `remesh` (replaced) the quad mesh of `domain` at its integer sizes: one
 /// vertex per integer point of the domain, one quad per unit square of each rectangle, placed
 /// on the surface by `parametrization`. Its faces get a property `"f:rectangle"` (the
 /// rectangle they sample). A sample that falls in no triangle (next to a fold of the
 /// parametrization) takes the nearest point of the nearest one, within half a unit; throws
-/// `std::runtime_error` when there is none, leaving `remesh` as it was.
+/// `std::runtime_error` when there is none, leaving `remesh` as it was. Where the map is
+/// stretched unevenly within a unit square, four samples can make a folded quad (a reflex corner
+/// or a bow tie, see `measure_quad_mesh()`); the samples of such quads are then moved a little
+/// off their integer points, still on the surface as `parametrization` places them, until the
+/// quads unfold or no move helps (`Remesh_statistics::moved_samples`).
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{unfold_quads}
+///     \cgalParamDescription{whether to move samples to unfold quads; if `false`, every sample is at its integer point}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
 ///     \cgalParamType{a model of `ReadablePropertyMap` with
@@ -40,12 +183,13 @@ namespace Quad_domains {
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 template <class PolygonMesh, class Point_3, class NamedParameters = CGAL::parameters::Default_named_parameters>
-void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
+Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
                         const Quad_domain_parametrization& parametrization, CGAL::Surface_mesh<Point_3>& remesh,
                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   typedef CGAL::Surface_mesh<Point_3> Remesh;
   typedef typename Remesh::Vertex_index Remesh_vertex;
+  typedef typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3 Vector_3;
   const PolygonMesh& mesh = graph.mesh();
   const auto& index = graph.indices();
   const auto vpm = internal::vertex_point_map(mesh, np);
@@ -91,131 +235,40 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
       }
   }
 
-  // Every sample on the surface: in the triangle of M where it lies deepest, each triangle
-  // seen in its interpolation domain from every rectangle of that domain.
+  // Every sample on the surface: in the best triangle of M for it from any rectangle it is a
+  // point of (Parametrization_locator).
   const Interpolation_domains domains(domain);
-  std::vector<double> depth(out.number_of_vertices(), -std::numeric_limits<double>::infinity());
-  // Samples near a singular corner are taken from its Vertex domain whenever it has them: one
-  // chart for the whole neighbourhood, rather than a mix of the power map and rigid layings
-  // (which place the same point at different places of the surface) chosen by depth alone.
-  std::vector<Laid_triangle> laid(parametrization.triangles.size());
-  double unit = 0;
-  std::size_t counted = 0;
-  auto longest_edge = [](const Laid_triangle& l) {
-    double e = 0;
-    for(unsigned c = 0; c < 3; ++c) e = (std::max)(e, std::hypot(l.uv[c][0] - l.uv[(c + 1) % 3][0], l.uv[c][1] - l.uv[(c + 1) % 3][1]));
-    return e;
-  };
-  for(std::size_t t = 0; t < laid.size(); ++t) {
-    const auto& v = parametrization.triangles[t].vertices;
-    laid[t] = domains.lay({{parametrization.vertex_points[v[0]], parametrization.vertex_points[v[1]], parametrization.vertex_points[v[2]]}});
-    if(laid[t].domain == Laid_triangle::none) continue;
-    unit += longest_edge(laid[t]);
-    ++counted;
-  }
-  // The neighbourhood: three of the triangles' edges in the domain, at least three units.
-  const double prefer_radius = 3 * (std::max)(1.0, counted > 0 ? unit / double(counted) : 1.0);
-  std::vector<std::size_t> preferred(out.number_of_vertices(), Interpolation_domains::none);
-  std::vector<char> in_preferred(out.number_of_vertices(), 0);
+  const internal::Parametrization_locator locator(domains, parametrization);
+  std::vector<typename internal::Parametrization_locator::Hit> hit(out.number_of_vertices());
+  std::vector<internal::Sample_site> site(out.number_of_vertices());
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-    const long h = long(domain.rectangle(r).size[1]);
-    for(unsigned k = 0; k < 4; ++k) {
-      const std::size_t node = domain.rectangle(r).corners[k];
-      if(domain.node_valence(node) == 4 || !domains[domains.vertex_domain(node)].is_injective()) continue;
-      const std::array<double, 2> corner = domain.corner_point(r, k);
-      for(std::size_t x = 0; x < sample[r].size(); ++x) {
-        const double i = double(x / std::size_t(h + 1)), j = double(x % std::size_t(h + 1));
-        if(std::hypot(i - corner[0], j - corner[1]) <= prefer_radius) preferred[std::size_t(sample[r][x])] = domains.vertex_domain(node);
+    const long w = long(domain.rectangle(r).size[0]), h = long(domain.rectangle(r).size[1]);
+    for(long i = 0; i <= w; ++i)
+      for(long j = 0; j <= h; ++j) {
+        const std::size_t v = std::size_t(sample[r][std::size_t(i * (h + 1) + j)]);
+        const auto x = locator.locate(r, double(i), double(j));
+        if(!x.better_than(hit[v])) continue;
+        hit[v] = x;
+        site[v] = internal::Sample_site{r, double(i), double(j), 0, 0, (i == 0 || i == w) && (j == 0 || j == h)};
       }
-    }
-  }
-  auto sample_triangle = [&](const Parametrized_triangle& t, const Laid_triangle& l, double area) {
-    const auto& a = l.uv[0];
-    const auto& b = l.uv[1];
-    const auto& c = l.uv[2];
-    const Interpolation_domain& chart = domains[l.domain];
-    for(std::size_t piece = 0; piece < chart.number_of_pieces(); ++piece) {
-      const std::size_t r = chart.piece(piece).rectangle;
-      const long w = long(domain.rectangle(r).size[0]), h = long(domain.rectangle(r).size[1]);
-      // The integer points of the rectangle near the triangle (a little outside still count,
-      // at the nearest point of the triangle, so that none is lost to rounding).
-      double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-      double hi[2] = {-lo[0], -lo[1]};
-      for(const auto& x : l.uv) {
-        const std::array<double, 2> q = chart.from_chart(piece, x);
-        for(int k = 0; k < 2; ++k) {
-          lo[k] = (std::min)(lo[k], q[k]);
-          hi[k] = (std::max)(hi[k], q[k]);
-        }
-      }
-      const double margin = 0.5;
-      const long i0 = (std::max)(0L, long(std::ceil(lo[0] - margin))), i1 = (std::min)(w, long(std::floor(hi[0] + margin)));
-      const long j0 = (std::max)(0L, long(std::ceil(lo[1] - margin))), j1 = (std::min)(h, long(std::floor(hi[1] + margin)));
-      for(long i = i0; i <= i1; ++i)
-        for(long j = j0; j <= j1; ++j) {
-          const std::array<double, 2> x = chart.to_chart(piece, double(i), double(j));
-          double l0 = ((b[0] - x[0]) * (c[1] - x[1]) - (b[1] - x[1]) * (c[0] - x[0])) / area;
-          double l1 = ((c[0] - x[0]) * (a[1] - x[1]) - (c[1] - x[1]) * (a[0] - x[0])) / area;
-          double l2 = 1 - l0 - l1;
-          const double d = (std::min)({l0, l1, l2});
-          const Remesh_vertex v = sample[r][std::size_t(i * (h + 1) + j)];
-          const bool prefer = l.domain == preferred[std::size_t(v)] && d >= -1e-9;
-          const bool had = in_preferred[std::size_t(v)] != 0;
-          if(had && !prefer) continue;                          // found in the preferred chart already
-          if(had == prefer && d <= depth[std::size_t(v)]) continue; // of the same rank: the deeper
-          depth[std::size_t(v)] = d;
-          in_preferred[std::size_t(v)] = prefer ? 1 : 0;
-          if(d < 0) { // outside: the nearest point of the triangle, roughly
-            l0 = (std::max)(0.0, l0);
-            l1 = (std::max)(0.0, l1);
-            l2 = (std::max)(0.0, l2);
-            const double sum = l0 + l1 + l2;
-            l0 /= sum;
-            l1 /= sum;
-            l2 /= sum;
-          }
-          const auto p0 = point_of(t.vertices[0]), p1 = point_of(t.vertices[1]), p2 = point_of(t.vertices[2]);
-          out.point(v) = Point_3(CGAL::ORIGIN + (l0 * (p0 - CGAL::ORIGIN) + l1 * (p1 - CGAL::ORIGIN) + l2 * (p2 - CGAL::ORIGIN)));
-        }
-    }
-  };
-  for(std::size_t ti = 0; ti < parametrization.triangles.size(); ++ti) {
-    const Parametrized_triangle& t = parametrization.triangles[ti];
-    const std::array<Domain_point, 3> at{{parametrization.vertex_points[t.vertices[0]], parametrization.vertex_points[t.vertices[1]],
-                                          parametrization.vertex_points[t.vertices[2]]}};
-    // In its interpolation domain, and also in the Vertex domain of every singular corner near
-    // its corners: there the triangles laid by the power map and those laid rigidly leave
-    // slivers between them, which the Vertex domain alone covers without gaps.
-    std::vector<Laid_triangle> layings{laid[ti]};
-    // Near enough: the triangle may cover a sample of the corner's neighbourhood.
-    const double near = prefer_radius + (layings[0].domain != Laid_triangle::none ? 2 * longest_edge(layings[0]) : 2.0);
-    for(const Domain_point& p : at)
-      for(unsigned k = 0; k < 4; ++k) {
-        const std::size_t node = domain.rectangle(p.rectangle).corners[k];
-        if(domain.node_valence(node) == 4) continue;
-        const std::array<double, 2> corner = domain.corner_point(p.rectangle, k);
-        if(std::hypot(p.u - corner[0], p.v - corner[1]) > near) continue;
-        const std::size_t e = domains.vertex_domain(node);
-        bool known = false;
-        for(const Laid_triangle& x : layings) known = known || x.domain == e;
-        if(!known) layings.push_back(domains.lay_in(e, at));
-      }
-    for(const Laid_triangle& l : layings) {
-      if(l.domain == Laid_triangle::none) continue;
-      const double area = 2 * l.signed_area();
-      if(area > 0) sample_triangle(t, l, area);
-    }
   }
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const long h = long(domain.rectangle(r).size[1]);
     for(std::size_t k = 0; k < sample[r].size(); ++k)
-      if(depth[std::size_t(sample[r][k])] == -std::numeric_limits<double>::infinity()) {
+      if(!hit[std::size_t(sample[r][k])].found) {
         std::ostringstream m;
         m << "remesh: the point (" << k / std::size_t(h + 1) << ", " << k % std::size_t(h + 1) << ") of rectangle " << r
           << " lies in no parametrized triangle";
         throw std::runtime_error(m.str());
       }
   }
+  auto surface_point = [&](const typename internal::Parametrization_locator::Hit& x) {
+    const auto& t = parametrization.triangles[x.triangle].vertices;
+    Vector_3 p = NULL_VECTOR;
+    for(unsigned c = 0; c < 3; ++c) p = p + x.weights[c] * (point_of(t[c]) - CGAL::ORIGIN);
+    return CGAL::ORIGIN + p;
+  };
+  for(auto v : out.vertices()) out.point(v) = surface_point(hit[std::size_t(v)]);
 
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
@@ -232,7 +285,11 @@ void remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph, const Quad_d
         rectangle_of_face[f] = r;
       }
   }
+  Remesh_statistics statistics;
+  if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::unfold_quads), true))
+    statistics.moved_samples = internal::unfold_quads(out, domain, locator, site, hit, surface_point);
   remesh = std::move(out);
+  return statistics;
 }
 
 } // namespace Quad_domains
