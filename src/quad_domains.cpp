@@ -755,6 +755,10 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
     write_text(dir / "domain.json", domain_json(r));
     write_text(dir / "parametrization.csv", parametrization_csv(mesh, r));
     write_mesh(dir / "remesh.obj", r.remesh);
+  } else {
+    // No domain: the folder must not keep those of an earlier run, as if they were this run's.
+    std::error_code ec;
+    for(const char* name : {"domain.json", "parametrization.csv", "remesh.obj"}) fs::remove(dir / name, ec);
   }
 #ifdef QUAD_DOMAINS_WITH_REPORT
   if(o.report) {

@@ -713,6 +713,18 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(summary.find("\"remesh\": {\"vertices\": " + std::to_string(remesh.number_of_vertices())), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
+
+  // Into the same folder, a mesh with a hole (no domain yet): the earlier run's domain,
+  // parametrization and remesh are gone, not left as if they were this run's.
+  Mesh grid;
+  QD::make_quad_grid(6, 6, {{2, 2}}, grid);
+  const auto holed = dir / "grid.off";
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(holed.string(), grid));
+  const Tool_result no_domain = run_tool("simplify " + holed.string() + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(no_domain.exit_code, 0) << no_domain.err;
+  EXPECT_NE(no_domain.out.find("no domain: "), std::string::npos) << no_domain.out;
+  for(const char* name : {"domain.json", "parametrization.csv", "remesh.obj"}) EXPECT_FALSE(std::filesystem::exists(out / name)) << name;
+  EXPECT_NE(slurp(out / "summary.json").find("\"remesh\": null"), std::string::npos);
   EXPECT_TRUE(t.err.empty()) << t.err; // --quiet
 
   // Without --quiet: the smoothing's progress on stderr (the first pass of each run at least),

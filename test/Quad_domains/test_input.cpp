@@ -666,6 +666,50 @@ TEST(Read_mesh, a_clean_binary_ply_reads)
   EXPECT_EQ(m.point(Mesh::Vertex_index(5)), Point(2, 1, 0));
 }
 
+// Found by fuzzing (issue 6): CGAL's PLY reader crashes on a property declared before any
+// element, and sizes a binary list from its count before reading it.
+TEST(Read_mesh, ply_headers_and_binary_counts_that_crash_or_exhaust_the_reader)
+{
+  Mesh m;
+  std::string f = write_file("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 0\nend_header\n");
+  qd::Input_report r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":3: a property before any element")) << dump(r);
+
+  const std::vector<std::array<float, 3> > p = {{{0, 0, 0}}, {{1, 0, 0}}, {{2, 0, 0}},
+                                               {{0, 1, 0}}, {{1, 1, 0}}, {{2, 1, 0}}};
+  std::string wide = binary_ply(p, Polygons{{0, 1, 4, 3}, {1, 2, 5, 4}});
+  wide.replace(wide.find("list uchar int"), std::strlen("list uchar int"), "list uint int");
+  // The first face's count is now the 4 bytes 04 00 00 00 00 ... read as a little-endian uint:
+  // set them to two billion.
+  const std::size_t records = wide.find("end_header\n") + std::strlen("end_header\n") + 6 * 12;
+  const std::uint32_t two_billion = 2000000000u;
+  std::string body = wide.substr(0, records);
+  body.append(reinterpret_cast<const char*>(&two_billion), 4);
+  body.append(std::string(32, '\0'));
+  f = write_file("huge_binary_list.ply", body);
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true,
+                        f + ": the file ends inside face 0 of the 2 its header declares (a list of 2000000000 values)")) << dump(r);
+  EXPECT_EQ(num_vertices(m), 0u);
+
+  const std::string clean = binary_ply(p, Polygons{{0, 1, 4, 3}, {1, 2, 5, 4}});
+  f = write_file("cut_binary.ply", clean.substr(0, clean.size() - 3));
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ": the file ends inside face 1 of the 2 its header declares")) << dump(r);
+  f = write_file("unknown_type.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quad x\nend_header\nabcd");
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ": the property 'x' of 'vertex' has the unknown type 'quad'")) << dump(r);
+}
+
+// A mesh whose faces are all unusable leaves the half-edge table empty (no pointer arithmetic on
+// it: the sanitizers would object).
+TEST(Check_soup, no_usable_face)
+{
+  const std::vector<Point> points = {Point(0, 0, 0), Point(1, 0, 0)};
+  const qd::Input_report r = qd::check_quad_polygon_soup(points, Polygons{{0, 1}});
+  EXPECT_TRUE(r.has_errors());
+}
+
 TEST(Read_mesh, a_coordinate_that_is_not_a_number)
 {
   Text_soup s = grid();
@@ -752,11 +796,11 @@ TEST(Read_mesh, malformed_records_are_named)
   f = write_file("huge_list.ply", ply);
   r = qd::read_quad_mesh(f, m);
   EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, "but the file ends inside face 1"));
-  // Binary PLY cut short: nothing to point at but the format.
+  // Binary PLY cut short: its records walked as the header declares them.
   const std::string good = binary_ply({{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}}, Polygons{{0, 1, 2, 3}});
   f = write_file("cut.ply", good.substr(0, good.size() - 6));
   r = qd::read_quad_mesh(f, m);
-  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ": not a valid PLY file (CGAL's reader failed)"));
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ": the file ends inside face 0 of the 1 its header declares (a list of 4 values)"));
   EXPECT_EQ(num_vertices(m), 0u);
 }
 

@@ -412,6 +412,7 @@ inline Input_report check_flat_soup(const Flat_soup& soup)
     return x.hi < y.hi || (x.hi == y.hi && x.corner < y.corner);
   };
   for(std::size_t a = 0; a < nv; ++a) {
+    if(bucket[a] == bucket[a + 1]) continue; // no half-edge (and maybe none at all: no pointer to offset)
     Half_edge* const first = half_edges.data() + bucket[a];
     Half_edge* const last = half_edges.data() + bucket[a + 1];
     // Buckets are as long as the vertex valence: insertion sort, unless a

@@ -103,7 +103,7 @@ Input_report read_polygon_soup_file(const std::string& fname, std::vector<Point>
     }
   }
 
-  if(format == Mesh_file_format::ply && is_ascii_ply_with_wide_lists(text)) {
+  if(format == Mesh_file_format::ply && ply_needs_diagnosis_first(text)) {
     diagnose_ply(fname, text, report);
     if(report.has_errors()) return report;
   }

@@ -539,6 +539,75 @@ inline void diagnose_obj(const std::string& fname, const std::string& text, Inpu
 // ----------------------------------------------------------------------------
 // PLY
 
+// The size in bytes of a PLY scalar type; 0 for a type PLY does not have.
+inline std::size_t ply_type_size(const std::string& type)
+{
+  if(type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if(type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if(type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32") return 4;
+  if(type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+// Walks the records of a binary PLY file from `begin`, as its header declares them: every record
+// must be in the file and every list no longer than what is left of it (CGAL sizes a list from
+// its count before reading it, so a corrupt count could ask for gigabytes).
+template <class Element>
+void diagnose_binary_ply_records(const std::string& fname, const std::string& text, std::size_t begin,
+                                 const std::vector<Element>& elements, Input_report& report)
+{
+  const bool big_endian = text.find("binary_big_endian") < begin;
+  std::size_t at = begin;
+  auto unsigned_value = [&](std::size_t size) {
+    unsigned long long x = 0;
+    for(std::size_t b = 0; b < size; ++b) {
+      const unsigned long long byte = static_cast<unsigned char>(text[at + (big_endian ? b : size - 1 - b)]);
+      x = (x << 8) | byte;
+    }
+    return x;
+  };
+  for(const Element& e : elements) {
+    for(const auto& p : e.properties)
+      for(const std::string& type : {p.list ? p.count_type : p.type, p.type})
+        if(ply_type_size(type) == 0) {
+          report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
+                           fname + ": the property '" + p.name + "' of '" + e.name + "' has the unknown type '" + type + "'");
+          return;
+        }
+    for(long long item = 0; item < e.count; ++item) {
+      for(const auto& p : e.properties) {
+        const std::size_t size = ply_type_size(p.list ? p.count_type : p.type);
+        if(text.size() - at < size) {
+          report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
+                           fname + ": the file ends inside " + e.name + " " + std::to_string(item) + " of the " +
+                           std::to_string(e.count) + " its header declares");
+          return;
+        }
+        if(!p.list) {
+          at += size;
+          continue;
+        }
+        unsigned long long count = unsigned_value(size);
+        const bool is_signed = p.count_type[0] != 'u';
+        if(is_signed && (count >> (8 * size - 1)) != 0) {
+          report.add_error(Input_issue_kind::unreadable_file, static_cast<std::size_t>(item),
+                           fname + ": " + e.name + " " + std::to_string(item) + " has a negative list size");
+          return;
+        }
+        at += size;
+        const std::size_t item_size = ply_type_size(p.type);
+        if(count > (text.size() - at) / item_size) {
+          report.add_error(Input_issue_kind::unreadable_file, static_cast<std::size_t>(item),
+                           fname + ": the file ends inside " + e.name + " " + std::to_string(item) + " of the " +
+                           std::to_string(e.count) + " its header declares (a list of " + std::to_string(count) + " values)");
+          return;
+        }
+        at += std::size_t(count) * item_size;
+      }
+    }
+  }
+}
+
 inline void diagnose_ply(const std::string& fname, const std::string& text, Input_report& report)
 {
   struct Property
@@ -546,6 +615,7 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
     bool list;
     bool single_precision;
     std::string name;
+    std::string count_type, type; // count_type: of a list's size
   };
   struct Element
   {
@@ -575,10 +645,18 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
         return;
       }
       elements.push_back(Element{std::string(t[1]), count, {}});
-    } else if(t[0] == "property" && !elements.empty() && t.size() >= 3) {
+    } else if(t[0] == "property") {
+      // CGAL's reader gives a property outside any element to a null element (and crashes).
+      if(elements.empty() || t.size() < 3 || (t[1] == "list" && t.size() < 5)) {
+        report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
+                         at_line(fname, number) + (elements.empty() ? "a property before any element"
+                                                                    : "a property line without a type and a name"));
+        return;
+      }
       const bool list = (t[1] == "list");
-      const std::string_view type = list ? (t.size() > 3 ? t[3] : t[1]) : t[1];
-      elements.back().properties.push_back(Property{list, type == "float" || type == "float32", std::string(t.back())});
+      const std::string_view type = list ? t[3] : t[1];
+      elements.back().properties.push_back(Property{list, type == "float" || type == "float32", std::string(t.back()),
+                                                    list ? std::string(t[2]) : std::string(), std::string(type)});
     } else if(t[0] == "end_header") ended = true;
   }
   if(!ended) {
@@ -586,7 +664,10 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
                      fname + ": the PLY header has no end_header line");
     return;
   }
-  if(!ascii) return; // binary records: nothing readable to point at
+  if(!ascii) {
+    diagnose_binary_ply_records(fname, text, lines.position(), elements, report);
+    return;
+  }
 
   long long nv = 0, nf = 0;
   for(const Element& e : elements) {
@@ -652,23 +733,26 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
   }
 }
 
-// CGAL sizes each list from its count: with counts wider than a byte, a
-// corrupt ASCII file could ask for gigabytes, so it is walked first.
-inline bool is_ascii_ply_with_wide_lists(const std::string& text)
+// Whether CGAL's reader must not see the file before diagnose_ply() has: CGAL sizes each list
+// from its count, so with counts wider than a byte (ASCII) or any binary count a corrupt file
+// could ask for gigabytes; and it crashes on a property before any element.
+inline bool ply_needs_diagnosis_first(const std::string& text)
 {
   Text_lines lines(text, 0, 1, '\0');
   std::string_view l;
   std::size_t number = 0;
-  bool ascii = false, wide = false;
+  bool ascii = false, wide = false, element = false;
   while(lines.next(l, number)) {
     const std::vector<std::string_view> t = split_tokens(l);
     if(t.empty()) continue;
     if(t[0] == "end_header") break;
     if(t[0] == "format") ascii = (t.size() > 1 && t[1] == "ascii");
+    if(t[0] == "element") element = true;
+    if(t[0] == "property" && !element) return true;
     if(t[0] == "property" && t.size() > 2 && t[1] == "list")
       wide = wide || !(t[2] == "uchar" || t[2] == "uint8" || t[2] == "char" || t[2] == "int8");
   }
-  return ascii && wide;
+  return !ascii || wide;
 }
 
 } // namespace internal
