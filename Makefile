@@ -5,7 +5,7 @@ RELEASE_DIR := build/release
 DEBUG_DIR := build/debug
 CMAKE_FLAGS ?=
 
-.PHONY: deps demo test build-release build-debug test-release test-debug bench results doc clean
+.PHONY: deps demo test build-release build-debug test-release test-debug test-sanitize bench results doc fuzz clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -29,6 +29,16 @@ test-debug: build-debug
 
 test: test-release test-debug
 
+# The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (assertions on, as
+# in Debug); any report fails the test that made it.
+SANITIZE_DIR := build/sanitize
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" $(CMAKE_FLAGS)
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
 # Prints every benchmark and writes the results tables of the documentation anew, measured on
 # this machine.
 bench: build-release
@@ -41,6 +51,18 @@ results: bench
 # The reference manual, build/doc/html/index.html; fails on any doxygen warning.
 doc: deps
 	cmake -DDOXYGEN=doxygen -DSOURCE_DIR=$(CURDIR) -DOUTPUT_DIR=$(CURDIR)/build/doc -P test/Quad_domains/documentation_test.cmake
+
+# libFuzzer with AddressSanitizer and UndefinedBehaviorSanitizer over reading, checking, graph
+# extraction and simplification (fuzz/Quad_domains/fuzz_pipeline.cpp), for FUZZ_SECONDS; the
+# corpus grows in build/fuzz/corpus from the seeds, and any finding is written to build/fuzz/.
+FUZZ_SECONDS ?= 300
+fuzz:
+	@bash scripts/install_deps.sh clang libclang-rt-14-dev
+	mkdir -p build/fuzz/corpus
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+	  -Iinclude fuzz/Quad_domains/fuzz_pipeline.cpp -o build/fuzz/fuzz_pipeline -lgmp -lmpfr -pthread
+	build/fuzz/fuzz_pipeline -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=20 -rss_limit_mb=4096 \
+	  -artifact_prefix=build/fuzz/ build/fuzz/corpus fuzz/Quad_domains/corpus
 
 clean:
 	rm -rf build out

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build needs, if any is missing:
-# with apt-get as root, through sudo otherwise, or stops saying what to install.
+# with apt-get as root, through sudo otherwise, or stops saying what to install. Arguments are
+# more packages (`make fuzz` adds clang's).
 set -eu
-packages="cmake g++ make libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev doxygen"
+packages="cmake g++ make libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev doxygen $*"
 missing=""
 for p in $packages; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -675,6 +675,18 @@ TEST(Read_mesh, ply_headers_and_binary_counts_that_crash_or_exhaust_the_reader)
   qd::Input_report r = qd::read_quad_mesh(f, m);
   EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":3: a property before any element")) << dump(r);
 
+  // Also found by fuzzing: a negative element count, which CGAL's reader takes for a huge one.
+  std::string text = ply_text(grid());
+  text.replace(text.find("element vertex 6"), std::strlen("element vertex 6"), "element vertex -5");
+  f = write_file("negative_count.ply", text);
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, "bad element count '-5'")) << dump(r);
+  text = ply_text(grid());
+  text.replace(text.find("element vertex 6"), std::strlen("element vertex 6"), "element vertex 2000000000");
+  f = write_file("huge_count.ply", text);
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, "header declares 2000000000 vertices and 2 faces but the file ends after")) << dump(r);
+
   const std::vector<std::array<float, 3> > p = {{{0, 0, 0}}, {{1, 0, 0}}, {{2, 0, 0}},
                                                {{0, 1, 0}}, {{1, 1, 0}}, {{2, 1, 0}}};
   std::string wide = binary_ply(p, Polygons{{0, 1, 4, 3}, {1, 2, 5, 4}});

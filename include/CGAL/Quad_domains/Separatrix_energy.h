@@ -5,6 +5,8 @@
 #include <CGAL/Quad_domains/internal/Mesh_indices.h>
 #include <CGAL/Quad_domains/parameters.h>
 
+#include <CGAL/Kernel/global_functions_3.h>
+#include <CGAL/squared_distance_3.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>

@@ -735,7 +735,8 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
 
 // Whether CGAL's reader must not see the file before diagnose_ply() has: CGAL sizes each list
 // from its count, so with counts wider than a byte (ASCII) or any binary count a corrupt file
-// could ask for gigabytes; and it crashes on a property before any element.
+// could ask for gigabytes; it reads as many records as an element declares, there or not; and
+// it crashes on a property before any element.
 inline bool ply_needs_diagnosis_first(const std::string& text)
 {
   Text_lines lines(text, 0, 1, '\0');
@@ -747,7 +748,14 @@ inline bool ply_needs_diagnosis_first(const std::string& text)
     if(t.empty()) continue;
     if(t[0] == "end_header") break;
     if(t[0] == "format") ascii = (t.size() > 1 && t[1] == "ascii");
-    if(t[0] == "element") element = true;
+    if(t[0] == "element") {
+      element = true;
+      // A negative count or one beyond what the file could hold: CGAL's reader would go on
+      // reading records that are not there.
+      long long count = 0;
+      if(t.size() < 3 || !parse_integer(t[2], count) || count < 0 || static_cast<unsigned long long>(count) > text.size())
+        return true;
+    }
     if(t[0] == "property" && !element) return true;
     if(t[0] == "property" && t.size() > 2 && t[1] == "list")
       wide = wide || !(t[2] == "uchar" || t[2] == "uint8" || t[2] == "char" || t[2] == "int8");
