@@ -675,6 +675,13 @@ TEST(Read_mesh, ply_headers_and_binary_counts_that_crash_or_exhaust_the_reader)
   qd::Input_report r = qd::read_quad_mesh(f, m);
   EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":3: a property before any element")) << dump(r);
 
+  // Found by fuzzing too: a negative vertex index in an OFF face, which CGAL's reader casts to
+  // an unsigned index (undefined behaviour).
+  f = write_file("negative_index.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 -1 2 3\n");
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ":7: face 0 references vertex -1")) << dump(r);
+  EXPECT_EQ(num_vertices(m), 0u);
+
   // Also found by fuzzing: a negative element count, which CGAL's reader takes for a huge one.
   std::string text = ply_text(grid());
   text.replace(text.find("element vertex 6"), std::strlen("element vertex 6"), "element vertex -5");

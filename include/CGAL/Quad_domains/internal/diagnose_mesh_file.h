@@ -378,18 +378,23 @@ inline bool off_records_are_safe(const std::string& fname, const std::string& te
   for(unsigned long long n = 0; n < wanted; ++n) {
     if(!lines.next_non_blank(l, number)) return false;
     if(n < nv) continue;
-    // A face line: its size must be a count of the indices that follow.
-    std::size_t i = 0, tokens = 0;
-    std::string_view first;
+    // A face line: its size must be a count of the indices that follow, and those must be
+    // integers of at least 0 (CGAL casts a negative one to an unsigned index).
+    std::vector<std::string_view> t;
+    std::size_t i = 0;
     while(i < l.size()) {
       while(i < l.size() && is_space(l[i])) ++i;
       const std::size_t b = i;
       while(i < l.size() && !is_space(l[i])) ++i;
       if(i == b) break;
-      if(tokens++ == 0) first = l.substr(b, i - b);
+      t.push_back(l.substr(b, i - b));
     }
     long long size = 0;
-    if(!parse_integer(first, size) || size < 0 || static_cast<unsigned long long>(size) >= tokens) return false;
+    if(t.empty() || !parse_integer(t[0], size) || size < 0 || static_cast<unsigned long long>(size) >= t.size()) return false;
+    for(std::size_t k = 1; k <= static_cast<std::size_t>(size); ++k) {
+      long long index = 0;
+      if(!parse_integer(t[k], index) || index < 0) return false;
+    }
   }
   return true;
 }
