@@ -2,8 +2,8 @@
 // located in the parametrized triangles and interpolated on the surface. Samples on a side are
 // made once for both rectangles and those at a corner once at the node, so the remesh is
 // watertight and pure quad, and its irregular vertices are the domain's corners of valence
-// other than 4. Samples of folded quads are then moved within their unit cell until the quads
-// unfold.
+// other than 4. Samples of folded quads are then moved a little, on the surface, until the
+// quads unfold.
 #ifndef CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 
@@ -50,11 +50,11 @@ struct Sample_site
 
 // Moves samples of folded quads within 0.45 units of their integer point (across a side if
 // need be), on the surface as the parametrization places them, so that the quads around them
-// unfold: each such sample in turn goes to the
-// position of a small pattern around it with the fewest folded quads around it, then the
-// widest least corner turn (measure_quad_mesh()'s fold test), if that is better than where it
-// is. The samples tried are those of folded quads, then also those of the quads around them
-// when no move helps. Returns the number of samples moved.
+// unfold. Each such sample in turn goes to the best position of a grid over its reach, then of
+// finer steps around that: the fewest folded quads around it, then the widest least corner turn
+// (measure_quad_mesh()'s fold test), if that is better than where it is. The samples tried are
+// those of folded quads, then also those of up to two rings of quads around them when no move
+// helps. Returns the number of samples moved.
 template <class Remesh, class Hit, class SurfacePoint>
 std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator, std::vector<Sample_site>& site,
                          std::vector<Hit>& hit, const SurfacePoint& surface_point)
