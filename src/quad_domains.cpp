@@ -327,7 +327,7 @@ std::string stats_table(const Mesh& mesh, const Graph& g)
   std::ostringstream val;
   for(const auto& kv : g.singular_valences()) val << " v" << kv.first << ':' << kv.second;
   auto row = [&os](const std::string& name, const std::string& value) {
-    os << "  " << std::left << std::setw(22) << name << value << '\n';
+    os << "  " << std::left << std::setw(26) << name << value << '\n';
   };
   row("vertices", std::to_string(num_vertices(mesh)));
   row("faces", std::to_string(num_faces(mesh)));
@@ -560,6 +560,16 @@ std::string json_escape(const std::string& text)
   return out;
 }
 
+// "null", or the named parameter (and tool flag, without "--") that ran out.
+std::string budget_json(QD::Budget b)
+{
+  switch(b) {
+  case QD::Budget::max_moves: return "\"max_moves\"";
+  case QD::Budget::time_limit: return "\"time_limit\"";
+  default: return "null";
+  }
+}
+
 std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
 {
   if(!r.has_domain) return "{\"built\": false, \"why_not\": \"" + json_escape(r.domain_error) + "\"}";
@@ -740,6 +750,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
      << "  \"rejected_as_seen\": " << st.rejected_as_seen << ",\n"
      << "  \"cycle_budget_hits\": " << st.cycle_budget_hits << ",\n"
      << "  \"budget_exhausted\": " << (st.budget_exhausted ? "true" : "false") << ",\n"
+     << "  \"exhausted_budget\": " << budget_json(st.exhausted_budget) << ",\n"
      << "  \"domain\": " << domain_summary_json(r) << ",\n"
      << "  \"remesh\": " << remesh_json(r) << ",\n"
      << "  \"seconds\": {\"read\": " << read_seconds << ", \"extraction\": " << r.extraction_seconds
@@ -819,7 +830,8 @@ std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
   row("drift", num(r.before.drift), num(r.after.drift));
   os << "  floor (S + A - 2c + 2g): " << floor_text(r.initial_graph, "- (not closed)") << ";  cycles " << r.simplification.cycles
      << ", moves " << r.simplification.moves << ", rollbacks " << r.simplification.rollbacks
-     << (r.simplification.budget_exhausted ? ", stopped by the budget" : "") << '\n';
+     << (r.simplification.budget_exhausted ? ", stopped by " + budget_json(r.simplification.exhausted_budget) : std::string())
+     << '\n';
   return os.str();
 }
 

@@ -439,13 +439,12 @@ QD::Quad_domain_result<Mesh> run_pipeline(const Mesh& m, double edge_factor, std
   return CGAL::simplify_quad_domain(m, np.feature_handling(features).edge_is_constrained_map(*creases));
 }
 
-Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double edge_factor = 1.0,
-                                 const Crease_map* creases = nullptr, QD::Feature_handling features = QD::Feature_handling::snap)
+// Every invariant of the pipeline's result `r` on `m`, with `points` its vertex_domain_point_map.
+Remesh_check expect_valid_result(const std::string& name, const Mesh& m, const QD::Quad_domain_result<Mesh>& r,
+                                 const std::vector<QD::Domain_point>& points)
 {
   SCOPED_TRACE(name);
   Remesh_check c;
-  std::vector<QD::Domain_point> points;
-  auto r = run_pipeline(m, edge_factor, points, creases, features);
   EXPECT_TRUE(r.has_domain) << r.domain_error;
   if(!r.has_domain) return c;
   const Mesh& out = r.remesh;
@@ -508,11 +507,44 @@ Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double 
   return c;
 }
 
+Remesh_check expect_valid_remesh(const std::string& name, const Mesh& m, double edge_factor = 1.0,
+                                 const Crease_map* creases = nullptr, QD::Feature_handling features = QD::Feature_handling::snap)
+{
+  std::vector<QD::Domain_point> points;
+  const auto r = run_pipeline(m, edge_factor, points, creases, features);
+  return expect_valid_result(name, m, r, points);
+}
+
 TEST(Remesh, ValidOnGeneratedMeshes)
 {
   for_each_generated_mesh([](const std::string& name, const Mesh& m) {
     for(double edge_factor : {1.0, 0.5})
       EXPECT_EQ(expect_valid_remesh(name, m, edge_factor).quality.folded_quads, 0u) << name << ", edge factor " << edge_factor;
+  });
+}
+
+// A budget that runs out mid-cycle leaves the last consistent graph: the pipeline still ends
+// with a valid layout and remesh, and says which budget stopped it.
+TEST(Remesh, ATinyBudgetStillGivesAValidLayout)
+{
+  for_each_generated_mesh([](const std::string& name, const Mesh& m) {
+    const std::size_t full = QD::extract_separatrix_graph(m).number_of_patches();
+    for(std::size_t budget : {1, 5}) {
+      std::vector<QD::Domain_point> points(m.number_of_vertices());
+      const auto r = CGAL::simplify_quad_domain(
+          m, QD::parameters::max_moves(budget).vertex_domain_point_map(CGAL::make_property_map(points)));
+      EXPECT_TRUE(r.simplification.budget_exhausted);
+      EXPECT_EQ(r.simplification.exhausted_budget, QD::Budget::max_moves);
+      EXPECT_LE(r.simplification.moves, budget);
+      EXPECT_LE(r.after.patches, full);
+      expect_valid_result(name + ", max_moves " + std::to_string(budget), m, r, points);
+    }
+    std::vector<QD::Domain_point> points(m.number_of_vertices());
+    const auto r = CGAL::simplify_quad_domain(
+        m, QD::parameters::time_limit(0.0).vertex_domain_point_map(CGAL::make_property_map(points)));
+    EXPECT_EQ(r.simplification.exhausted_budget, QD::Budget::time_limit);
+    EXPECT_EQ(r.after.patches, full); // nothing done: the input's layout is remeshed
+    expect_valid_result(name + ", time_limit 0", m, r, points);
   });
 }
 

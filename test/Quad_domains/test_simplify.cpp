@@ -171,6 +171,7 @@ TEST(Simplify, BudgetKeepsAConsistentGraph)
     Graph g = QD::extract_separatrix_graph(m);
     const auto st = simplify_checked(m, g, QD::parameters::max_moves(budget));
     EXPECT_TRUE(st.budget_exhausted);
+    EXPECT_EQ(st.exhausted_budget, QD::Budget::max_moves);
     EXPECT_LE(st.moves, budget);
     EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
   }
@@ -288,7 +289,7 @@ TEST(Tool, SimplifyWritesItsOutputsIdentically)
   }
   const std::string summary = slurp(dir / "run0" / "summary.json");
   for(const char* kv : {"\"singular_nodes\": 8", "\"genus\": 0", "\"floor\": 6", "\"cycles\": ", "\"moves\": ",
-                        "\"rollbacks\": ", "\"budget_exhausted\": false",
+                        "\"rollbacks\": ", "\"budget_exhausted\": false", "\"exhausted_budget\": null",
                         "\"before\": {\"separatrices\": 12, \"crossings\": 154, \"patches\": 160",
                         "\"after\": {\"separatrices\": 12, \"crossings\": 0, \"patches\": 6"})
     EXPECT_NE(summary.find(kv), std::string::npos) << kv;

@@ -24,6 +24,14 @@
 namespace CGAL {
 namespace Quad_domains {
 
+/// The budget that ended a simplification, if any.
+enum class Budget
+{
+  none,      ///< the search ran to its end
+  max_moves, ///< the `max_moves` named parameter
+  time_limit ///< the `time_limit` named parameter
+};
+
 /// What a simplification did.
 struct Simplification_statistics
 {
@@ -37,6 +45,7 @@ struct Simplification_statistics
   std::size_t rejected_as_seen = 0; ///< moves rejected by the configuration table
   std::size_t cycle_budget_hits = 0; ///< searches cut by `moves_per_cycle`
   bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
+  Budget exhausted_budget = Budget::none; ///< which of them did
   /// Total energy `k * drift + extension` of the separatrices before the run, in mean edge lengths.
   double energy_before = 0, energy_after = 0; ///< the same after the run
   /// Total drift of the separatrices before the run, in mean edge lengths.
@@ -183,10 +192,13 @@ private:
 
   bool out_of_budget()
   {
-    if(stats_.moves >= settings_.max_moves) stats_.budget_exhausted = true;
-    if(std::isfinite(settings_.time_limit) &&
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= settings_.time_limit)
-      stats_.budget_exhausted = true;
+    if(stats_.budget_exhausted) return true;
+    if(stats_.moves >= settings_.max_moves)
+      stats_.exhausted_budget = Budget::max_moves;
+    else if(std::isfinite(settings_.time_limit) &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= settings_.time_limit)
+      stats_.exhausted_budget = Budget::time_limit;
+    stats_.budget_exhausted = stats_.exhausted_budget != Budget::none;
     return stats_.budget_exhausted;
   }
 
