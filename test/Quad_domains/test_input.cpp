@@ -210,6 +210,17 @@ std::vector<Bad_case> bad_cases()
                                        {{0, 1, 2, 3}, {2, 4, 5, 6}}},
                    Kind::non_manifold_vertex, "vertex 2 is non-manifold: its faces form 2 separate fans"});
   cases.push_back({"empty", Text_soup{{"0 0 0", "1 0 0", "1 1 0", "0 1 0"}, {}}, Kind::empty_mesh, "no faces"});
+  // Face 2 is face 0 again, reversed: on its own a closed "pillow", here also a non-manifold edge.
+  cases.push_back({"duplicate", Text_soup{grid_vertices, {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 1, 0}}},
+                   Kind::duplicate_face, "face 2 has the same vertices as face 0"});
+  cases.push_back({"pillow", Text_soup{{"0 0 0", "1 0 0", "1 1 0", "0 1 0"}, {{0, 1, 2, 3}, {3, 2, 1, 0}}},
+                   Kind::duplicate_face, "face 1 has the same vertices as face 0"});
+  cases.push_back({"huge", Text_soup{{"0 0 0", "1 0 0", "2 0 0", "0 1e300 0", "1 1 0", "2 1 0"},
+                                     {{0, 1, 4, 3}, {1, 2, 5, 4}}},
+                   Kind::coordinate_out_of_range, "vertex 3 has a coordinate beyond 1e50 in magnitude (0 1e+300 0)"});
+  cases.push_back({"tiny", Text_soup{{"0 0 0", "1e-300 0 0", "2e-300 0 0", "0 1e-300 0", "1e-300 1e-300 0", "2e-300 1e-300 0"},
+                                     {{0, 1, 4, 3}, {1, 2, 5, 4}}},
+                   Kind::coordinate_out_of_range, "the bounding box diagonal 2.2360679774997"});
   return cases;
 }
 

@@ -46,6 +46,8 @@ enum class Input_issue_kind
   non_manifold_edge,        // an edge in more than 2 faces
   inconsistent_orientation, // two faces run an edge in the same direction
   non_manifold_vertex,      // the faces around a vertex form more than one fan
+  duplicate_face,           // a face on the same vertices as an earlier face
+  coordinate_out_of_range,  // a coordinate beyond 1e50 in magnitude, or a box diagonal below 1e-50
   // warnings
   zero_length_edge,
   zero_area_face,
@@ -66,6 +68,8 @@ inline const char* to_string(Input_issue_kind k)
   case Input_issue_kind::non_manifold_edge:        return "non_manifold_edge";
   case Input_issue_kind::inconsistent_orientation: return "inconsistent_orientation";
   case Input_issue_kind::non_manifold_vertex:      return "non_manifold_vertex";
+  case Input_issue_kind::duplicate_face:           return "duplicate_face";
+  case Input_issue_kind::coordinate_out_of_range:  return "coordinate_out_of_range";
   case Input_issue_kind::zero_length_edge:         return "zero_length_edge";
   case Input_issue_kind::zero_area_face:           return "zero_area_face";
   case Input_issue_kind::duplicate_position:       return "duplicate_position";
@@ -84,9 +88,11 @@ struct Input_issue
   Input_issue_kind kind; ///< what is wrong
   bool is_error;         ///< an error (the pipeline cannot run) rather than a warning
   /// 0-based index of the element the message names: the face for face kinds
-  /// (`missing_vertex`, `non_quad_face`, `repeated_vertex`, `zero_area_face`),
-  /// the vertex for vertex kinds (`non_finite_coordinate`, `non_manifold_vertex`,
-  /// `isolated_vertex`, and the first of the two for `duplicate_position`),
+  /// (`missing_vertex`, `non_quad_face`, `repeated_vertex`, `duplicate_face` (the later of the
+  /// two), `zero_area_face`),
+  /// the vertex for vertex kinds (`non_finite_coordinate`, `coordinate_out_of_range` (`no_element`
+  /// for a box diagonal too small), `non_manifold_vertex`, `isolated_vertex`, and the first of the
+  /// two for `duplicate_position`),
   /// the smaller vertex of the edge for edge kinds (`non_manifold_edge`,
   /// `inconsistent_orientation`, `zero_length_edge`).
   std::size_t element;
@@ -353,6 +359,28 @@ inline Input_report check_flat_soup(const Flat_soup& soup)
     usable[f] = ok ? 1 : 0;
   }
 
+  // Faces on the same vertex set as an earlier face, whatever their order: left out of the
+  // topological checks, so that a doubled face is one error rather than a non-manifold edge.
+  {
+    std::vector<std::pair<std::vector<std::size_t>, std::size_t>> keys;
+    for(std::size_t f = 0; f < nf; ++f) {
+      if(!usable[f]) continue;
+      std::vector<std::size_t> key(corners.begin() + std::ptrdiff_t(offsets[f]), corners.begin() + std::ptrdiff_t(offsets[f + 1]));
+      std::sort(key.begin(), key.end());
+      keys.emplace_back(std::move(key), f);
+    }
+    std::sort(keys.begin(), keys.end());
+    for(std::size_t i = 1; i < keys.size(); ++i) {
+      if(keys[i].first != keys[i - 1].first) continue;
+      std::size_t j = i - 1; // the first face of the run
+      while(j > 0 && keys[j - 1].first == keys[i].first) --j;
+      usable[keys[i].second] = 0;
+      report.add_error(Kind::duplicate_face, keys[i].second,
+                       "face " + std::to_string(keys[i].second) + " has the same vertices as face " +
+                         std::to_string(keys[j].second));
+    }
+  }
+
   std::vector<char> finite(nv, 1);
   for(std::size_t v = 0; v < nv; ++v) {
     const std::array<double, 3>& p = soup.points[v];
@@ -360,6 +388,18 @@ inline Input_report check_flat_soup(const Flat_soup& soup)
     finite[v] = 0;
     report.add_error(Kind::non_finite_coordinate, v,
                      "vertex " + std::to_string(v) + " has a non-finite coordinate " + format_point(p));
+  }
+  // Within 1e50 (and a box diagonal above 1e-50, below), the squared lengths and areas that the
+  // checks and the pipeline compute stay in the range of a double.
+  const double coordinate_limit = 1e50;
+  for(std::size_t v = 0; v < nv; ++v) {
+    const std::array<double, 3>& p = soup.points[v];
+    if(!finite[v] || (std::abs(p[0]) <= coordinate_limit && std::abs(p[1]) <= coordinate_limit &&
+                      std::abs(p[2]) <= coordinate_limit))
+      continue;
+    finite[v] = 0; // out of the geometric checks too
+    report.add_error(Kind::coordinate_out_of_range, v,
+                     "vertex " + std::to_string(v) + " has a coordinate beyond 1e50 in magnitude " + format_point(p));
   }
 
   // Edges: half-edges bucketed by their smaller vertex (a counting sort), so
@@ -477,6 +517,16 @@ inline Input_report check_flat_soup(const Flat_soup& soup)
   }
   const double diag2 = (hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                        (hi[2] - lo[2]) * (hi[2] - lo[2]);
+  {
+    // The diagonal scaled by the largest extent: its square underflows long before it does.
+    const double extent = (std::max)({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double diagonal = extent > 0 ? extent * std::hypot((hi[0] - lo[0]) / extent, (hi[1] - lo[1]) / extent,
+                                                             (hi[2] - lo[2]) / extent)
+                                       : 0.0;
+    if(extent > 0 && diagonal < 1e-50)
+      report.add_error(Kind::coordinate_out_of_range, Input_issue::no_element,
+                       "the bounding box diagonal " + format_number(diagonal) + " is below 1e-50");
+  }
   const double length2_tolerance = 1e-24 * diag2; // (1e-12 * diagonal)^2
   const double area_tolerance = 1e-12 * diag2;
 
