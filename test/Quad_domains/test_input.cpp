@@ -1055,9 +1055,10 @@ TEST(Read_mesh, every_shared_quad_mesh_reads_without_error)
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-void expect_tool_error(const std::string& file, const std::string& fragment)
+void expect_tool_error(const std::string& file, const std::string& fragment, const std::string& command = "stats ",
+                       const std::string& options = "")
 {
-  const quad_domains_test::Tool_result t = quad_domains_test::run_tool("stats " + quote(file));
+  const quad_domains_test::Tool_result t = quad_domains_test::run_tool(command + quote(file) + options);
   EXPECT_EQ(t.exit_code, 2) << "stderr: " << t.err;
   const std::string prefix = "quad_domains: error: ";
   EXPECT_EQ(t.err.rfind(prefix, 0), 0u) << "stderr: " << t.err;
@@ -1088,6 +1089,26 @@ TEST(Tool, stats_exits_2_on_unreadable_files)
   Text_soup s = grid();
   s.vertices[3] = "nan 1 0";
   expect_tool_error(write_file("tool_nan_line.off", off_text(s)), ":6: vertex 3 has a non-finite coordinate 'nan'");
+}
+
+// A failed run leaves the output folder as it was: not made when missing, its files untouched.
+TEST(Tool, simplify_writes_nothing_on_bad_input)
+{
+  ASSERT_TRUE(std::filesystem::exists(QUAD_DOMAINS_TOOL)) << "tool not built: " << QUAD_DOMAINS_TOOL;
+  const std::filesystem::path fresh = test_dir() / "simplify_fresh", kept = test_dir() / "simplify_kept";
+  std::filesystem::create_directories(kept);
+  write_file("simplify_kept/summary.json", "earlier run\n");
+  for(const Bad_case& c : bad_cases()) {
+    SCOPED_TRACE(c.name);
+    const std::string file = write_file("simplify_" + c.name + ".off", off_default(c.soup));
+    expect_tool_error(file, c.fragment, "simplify ", " -o " + quote(fresh.string()));
+    EXPECT_FALSE(std::filesystem::exists(fresh));
+    expect_tool_error(file, c.fragment, "simplify ", " -o " + quote(kept.string()) + " --report");
+    std::size_t files = 0;
+    for(const auto& e : std::filesystem::directory_iterator(kept)) files += e.path().filename() == "summary.json" ? 1 : 100;
+    EXPECT_EQ(files, 1u);
+    EXPECT_EQ(quad_domains_test::slurp(kept / "summary.json"), "earlier run\n");
+  }
 }
 
 TEST(Tool, stats_exits_0_on_good_files)
