@@ -32,12 +32,16 @@ test: test-release test-debug
 # The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (assertions on, as
 # in Debug); any report fails the test that made it.
 SANITIZE_DIR := build/sanitize
+# The remesh at two densities of the six largest shared meshes (5k to 27k quads) takes 5 to 50
+# minutes each under the sanitizers; the same code runs on the other shared and generated meshes.
+SANITIZE_EXCLUDE := ValidAtTwoDensities/(bolt|bunny|fertility_fine|joint|rockerarm|sculpt)_
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)'
 
 # Prints every benchmark and writes the results tables of the documentation anew, measured on
 # this machine.

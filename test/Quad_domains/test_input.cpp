@@ -590,9 +590,8 @@ TEST(Read_mesh, every_error_kind_in_every_format)
 
 TEST(Read_mesh, missing_vertex_messages_per_format)
 {
-  // OFF and a far index in OBJ make CGAL's reader fail: the diagnosis names
-  // the line. An OBJ index one past the end and any PLY index are read, and
-  // the soup check names the face.
+  // Every index past the vertices is named by the file's diagnosis, with its line in a text file
+  // and as written there: CGAL's readers fail on some and wrap others around.
   const Text_soup s{grid_vertices, {{0, 1, 4, 3}, {1, 2, 9, 4}}};
   qd::Input_report r;
   Mesh m;
@@ -607,10 +606,22 @@ TEST(Read_mesh, missing_vertex_messages_per_format)
   const Text_soup one_past{grid_vertices, {{0, 1, 4, 3}, {1, 2, 6, 4}}};
   f = write_file("one_past.obj", obj_text(one_past));
   r = qd::read_quad_mesh(f, m);
-  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ": face 1 references vertex 6, but there are only 6 vertices"));
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true,
+                        f + ":9: face 1 references vertex 6 (written 7 in the file), but there are only 6 vertices"));
+  f = write_file("zero.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 0\n");
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true,
+                        f + ":5: face 0 references vertex 0, which does not exist in OBJ (indices start at 1)"));
   f = write_file("missing_lines.ply", ply_text(s));
   r = qd::read_quad_mesh(f, m);
-  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ": face 1 references vertex 9, but there are only 6 vertices"));
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ":17: face 1 references vertex 9, but there are only 6 vertices"));
+  const std::vector<std::array<float, 3>> p = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}};
+  f = write_file("negative_binary.ply", binary_ply(p, Polygons{{0, 1, std::size_t(-2), 3}}));
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ": face 0 references vertex -2, but there are only 4 vertices"));
+  f = write_file("past_binary.ply", binary_ply(p, Polygons{{0, 1, 4, 3}}));
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ": face 0 references vertex 4, but there are only 4 vertices"));
   EXPECT_EQ(num_vertices(m), 0u);
 }
 

@@ -126,15 +126,31 @@ Input_report read_polygon_soup_file(const std::string& fname, std::vector<Point>
   } catch(const std::exception&) {
     ok = false; // diagnosed below like any other failure
   }
-  if(ok) return report;
+  const auto diagnose = [&](Input_report& r) {
+    switch(format) {
+    case Mesh_file_format::off: diagnose_off(fname, text, header, r); break;
+    case Mesh_file_format::obj: diagnose_obj(fname, text, r); break;
+    case Mesh_file_format::ply: diagnose_ply(fname, text, r); break;
+    }
+  };
+  if(ok) {
+    // CGAL's readers turn an OBJ index 0 or a negative binary PLY index into some index past the
+    // vertices: the file's own diagnosis names it as written.
+    const bool past_the_vertices = std::any_of(polygons.begin(), polygons.end(), [&](const auto& polygon) {
+      return std::any_of(polygon.begin(), polygon.end(), [&](std::size_t i) { return i >= points.size(); });
+    });
+    if(!past_the_vertices) return report;
+    Input_report diagnosis;
+    diagnose(diagnosis);
+    if(!diagnosis.has_errors()) return report; // the soup check will say it
+    points.clear();
+    polygons.clear();
+    return diagnosis;
+  }
 
   points.clear();
   polygons.clear();
-  switch(format) {
-  case Mesh_file_format::off: diagnose_off(fname, text, header, report); break;
-  case Mesh_file_format::obj: diagnose_obj(fname, text, report); break;
-  case Mesh_file_format::ply: diagnose_ply(fname, text, report); break;
-  }
+  diagnose(report);
   if(!report.has_errors())
     report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
                      fname + ": not a valid " + format_name(format) + " file (CGAL's reader failed)");

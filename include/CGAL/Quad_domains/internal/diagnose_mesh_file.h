@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -554,6 +555,12 @@ inline std::size_t ply_type_size(const std::string& type)
   return 0;
 }
 
+// The list of a PLY face's vertex indices, under either of its usual names.
+inline bool is_face_index_list(const std::string& element, const std::string& property)
+{
+  return (element == "face" || element == "faces") && (property == "vertex_indices" || property == "vertex_index");
+}
+
 // Walks the records of a binary PLY file from `begin`, as its header declares them: every record
 // must be in the file and every list no longer than what is left of it (CGAL sizes a list from
 // its count before reading it, so a corrupt count could ask for gigabytes).
@@ -563,6 +570,9 @@ void diagnose_binary_ply_records(const std::string& fname, const std::string& te
 {
   const bool big_endian = text.find("binary_big_endian") < begin;
   std::size_t at = begin;
+  std::size_t vertex_count = 0;
+  for(const Element& e : elements)
+    if(e.name == "vertex") vertex_count = static_cast<std::size_t>(e.count);
   auto unsigned_value = [&](std::size_t size) {
     unsigned long long x = 0;
     for(std::size_t b = 0; b < size; ++b) {
@@ -606,6 +616,19 @@ void diagnose_binary_ply_records(const std::string& fname, const std::string& te
                            fname + ": the file ends inside " + e.name + " " + std::to_string(item) + " of the " +
                            std::to_string(e.count) + " its header declares (a list of " + std::to_string(count) + " values)");
           return;
+        }
+        if(is_face_index_list(e.name, p.name)) {
+          const bool signed_values = p.type[0] != 'u';
+          for(unsigned long long k = 0; k < count; ++k, at += item_size) {
+            unsigned long long v = unsigned_value(item_size);
+            long long index = static_cast<long long>(v);
+            if(signed_values && item_size < 8 && (v >> (8 * item_size - 1)) != 0)
+              index = static_cast<long long>(v) - (1ll << (8 * item_size)); // two's complement
+            else if(!signed_values && v > static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+              index = std::numeric_limits<long long>::max();
+            diagnose_face_index(index, static_cast<std::size_t>(item), vertex_count, fname + ": ", "", report);
+          }
+          continue;
         }
         at += std::size_t(count) * item_size;
       }
@@ -714,7 +737,7 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
                            quoted(token) + " that is not a count");
           return;
         }
-        const bool indices = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
+        const bool indices = is_face_index_list(e.name, p.name);
         for(long long c = 0; c < size; ++c) {
           if(!tokens.next(token, token_line)) {
             report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
