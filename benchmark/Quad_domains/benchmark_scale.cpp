@@ -1,6 +1,6 @@
 // How graph extraction and simplification grow with the mesh: twisted cubes (twist 1) from
 // about 10k to 1M quads, each run in a child process so that its peak memory is its own.
-// Prints quads, crossings and patches before and after, the seconds of generation, extraction
+// Prints quads, crossings and patches before and after, cycles and moves, the seconds of generation, extraction
 // and simplification, and the peak resident memory after extraction and at the end.
 // Usage: benchmark_scale [QUADS ...]   (default: 10000 30000 100000 300000 1000000)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -48,8 +48,8 @@ void run(std::size_t target)
   const std::size_t crossings = g.number_of_crossings(), patches = g.number_of_patches();
   const QD::Simplification_statistics st = QD::simplify_separatrix_graph(g);
   const auto t3 = Clock::now();
-  std::printf("%4zu/1 %9zu %9zu %9zu %6zu %6zu %7zu %8.2f %10.2f %14.2f %9.0f %9.0f\n", n, std::size_t(num_faces(mesh)),
-              crossings, patches, g.number_of_crossings(), g.number_of_patches(), st.cycles, seconds(t0, t1),
+  std::printf("%4zu/1 %9zu %9zu %9zu %6zu %6zu %7zu %7zu %8.2f %10.2f %14.2f %9.0f %9.0f\n", n, std::size_t(num_faces(mesh)),
+              crossings, patches, g.number_of_crossings(), g.number_of_patches(), st.cycles, st.moves, seconds(t0, t1),
               seconds(t1, t2), seconds(t2, t3), extraction_mb, peak_mb());
   std::fflush(stdout);
 }
@@ -62,8 +62,8 @@ int main(int argc, char** argv)
   for(int i = 1; i < argc; ++i) targets.push_back(std::strtoull(argv[i], nullptr, 10));
   if(targets.empty()) targets = {10000, 30000, 100000, 300000, 1000000};
   std::printf("twisted cubes N/1 (6 N^2 quads); peak resident memory after extraction and at the end\n");
-  std::printf("%6s %9s %9s %9s %6s %6s %7s %8s %10s %14s %9s %9s\n", "cube", "quads", "crossings", "patches", "X'",
-              "P'", "cycles", "gen_s", "extract_s", "simplify_s", "peak_MB", "peak'_MB");
+  std::printf("%6s %9s %9s %9s %6s %6s %7s %7s %8s %10s %14s %9s %9s\n", "cube", "quads", "crossings", "patches", "X'",
+              "P'", "cycles", "moves", "gen_s", "extract_s", "simplify_s", "peak_MB", "peak'_MB");
   std::fflush(stdout);
   int failures = 0;
   for(std::size_t target : targets) {
