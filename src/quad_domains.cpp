@@ -593,7 +593,8 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
 }
 
 // The rectangles with their integer sizes, corner nodes and the gluing of their sides: side k
-// of rectangle r is glued to side "side" of rectangle "rectangle", turned by "quarter_turns".
+// of rectangle r is glued to side "side" of rectangle "rectangle", turned by "quarter_turns"
+// (null: on the mesh's boundary).
 std::string domain_json(const QD::Quad_domain_result<Mesh>& r)
 {
   const QD::Quad_domain& d = r.domain;
@@ -606,9 +607,13 @@ std::string domain_json(const QD::Quad_domain_result<Mesh>& r)
     for(unsigned k = 0; k < 4; ++k)
       os << (k ? ", " : "") << r.simplified_graph.indices()(r.simplified_graph.node(rect.corners[k]).vertex);
     os << "], \"glued\": [";
-    for(unsigned k = 0; k < 4; ++k)
-      os << (k ? ", " : "") << "{\"rectangle\": " << rect.glued[k].rectangle << ", \"side\": " << rect.glued[k].side
-         << ", \"quarter_turns\": " << d.quarter_turns({i, k}) << "}";
+    for(unsigned k = 0; k < 4; ++k) {
+      os << (k ? ", " : "");
+      if(!d.is_glued({i, k})) os << "null"; // on the mesh's boundary
+      else
+        os << "{\"rectangle\": " << rect.glued[k].rectangle << ", \"side\": " << rect.glued[k].side
+           << ", \"quarter_turns\": " << d.quarter_turns({i, k}) << "}";
+    }
     os << "]}" << (i + 1 < d.number_of_rectangles() ? "," : "") << "\n";
   }
   os << "  ]\n}\n";

@@ -10,6 +10,7 @@
 #include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/read_quad_mesh.h>
+#include <CGAL/Quad_domains/internal/Mesh_topology.h>
 #include <CGAL/Quad_domains/size_quad_domain.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -250,6 +251,15 @@ TEST(Quad_domain, SizingRejectsABadInterval)
   EXPECT_THROW(QD::scale_interval_for_edge_length(-1.0), std::invalid_argument);
 }
 
+// The twisted cube 8/1 without its top face (the quads at odd positions below 2 n^2).
+void make_open_box(Mesh& m)
+{
+  std::vector<std::size_t> top;
+  for(std::size_t i = 1; i < 2 * 8 * 8; i += 2) top.push_back(i);
+  QD::make_twisted_cube(8, 1, m);
+  QD::remove_quads(top, m);
+}
+
 // Interpolation domains (Sec. 4.2): on every piece, the map to the chart and back is the
 // identity; across every side shared inside a domain, both rectangles give the same chart
 // point; a Vertex domain has as many pieces as its node has corners, and every one of them sends
@@ -312,7 +322,19 @@ void expect_consistent_interpolation_domains(const std::string& name, const Mesh
       }
     }
   }
-  EXPECT_EQ(vertex_domains, d.number_of_nodes());
+  // A Vertex domain per node inside the mesh, an Edge domain per pair of glued sides: none at
+  // the boundary.
+  std::size_t interior_nodes = 0, glued_sides = 0, edge_domains = 0, edges_across_boundary = 0;
+  for(std::size_t node = 0; node < d.number_of_nodes(); ++node) interior_nodes += d.is_boundary_node(node) ? 0 : 1;
+  for(std::size_t rect = 0; rect < d.number_of_rectangles(); ++rect)
+    for(unsigned k = 0; k < 4; ++k) {
+      glued_sides += d.is_glued({rect, k}) ? 1 : 0;
+      edges_across_boundary += !d.is_glued({rect, k}) && domains.edge_domain({rect, k}) != QD::Interpolation_domains::none ? 1 : 0;
+    }
+  for(std::size_t e = 0; e < domains.size(); ++e) edge_domains += domains[e].kind() == QD::Interpolation_domain::edge ? 1 : 0;
+  EXPECT_EQ(vertex_domains, interior_nodes);
+  EXPECT_EQ(2 * edge_domains, glued_sides);
+  EXPECT_EQ(edges_across_boundary, 0u);
   EXPECT_EQ(round_trip, 0u) << "of " << checked;
   EXPECT_EQ(homes, 0u);
   EXPECT_EQ(seams, 0u) << "of " << sides;
@@ -378,12 +400,77 @@ TEST(Interpolation_domain, MapsInvertAndAgreeAlongSharedSides)
   for_each_generated_mesh([](const std::string& name, const Mesh& m) {
     if(QD::extract_separatrix_graph(m).number_of_singular_nodes() > 0) expect_consistent_interpolation_domains(name, m);
   });
+  Mesh open;
+  QD::make_quad_grid(8, 6, {{2, 2}, {5, 3}}, open);
+  expect_consistent_interpolation_domains("grid 8x6, two holes", open);
+  make_open_box(open);
+  expect_consistent_interpolation_domains("twisted cube 8/1, open box", open);
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
   for(const char* file : {"fandisk_quad.off", "fertility_quad.off", "holes3_quad.obj"}) {
     Mesh m;
     ASSERT_FALSE(QD::read_quad_mesh(dir + "/" + file, m).has_errors());
     expect_consistent_interpolation_domains(file, m);
   }
+}
+
+double bbox_diagonal(const Mesh& m)
+{
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
+}
+
+std::size_t boundary_loops(const Mesh& m)
+{
+  return QD::internal::compute_mesh_topology(m, QD::internal::Mesh_indices<Mesh>(m)).boundary_loops;
+}
+
+// How the boundary loops of `remesh` lie on those of `input`: the largest distance of a
+// boundary vertex of `remesh` to the polyline of the input's boundary edges (0 without
+// boundary), and whether each remesh loop lies along one input loop (that of the segment
+// nearest to each of its vertices), a different one for each.
+struct Boundary_match
+{
+  double farthest = 0;
+  bool one_to_one = true;
+};
+
+Boundary_match match_boundaries(const Mesh& input, const Mesh& remesh)
+{
+  std::vector<K::Segment_3> polyline;
+  std::vector<std::size_t> loop_of_segment;
+  std::vector<char> seen(input.number_of_halfedges(), 0);
+  std::size_t loops = 0;
+  for(auto h : input.halfedges()) {
+    if(!input.is_border(h) || seen[std::size_t(h)]) continue;
+    for(auto g : CGAL::halfedges_around_face(h, input)) {
+      seen[std::size_t(g)] = 1;
+      polyline.emplace_back(input.point(input.source(g)), input.point(input.target(g)));
+      loop_of_segment.push_back(loops);
+    }
+    ++loops;
+  }
+  Boundary_match b;
+  std::set<std::size_t> used;
+  std::fill(seen.begin(), seen.end(), 0);
+  seen.resize(remesh.number_of_halfedges(), 0);
+  for(auto h : remesh.halfedges()) {
+    if(!remesh.is_border(h) || seen[std::size_t(h)]) continue;
+    std::set<std::size_t> along;
+    for(auto g : CGAL::halfedges_around_face(h, remesh)) {
+      seen[std::size_t(g)] = 1;
+      double nearest = std::numeric_limits<double>::infinity();
+      std::size_t loop = 0;
+      for(std::size_t i = 0; i < polyline.size(); ++i) {
+        const double d = CGAL::squared_distance(remesh.point(remesh.target(g)), polyline[i]);
+        if(d < nearest) nearest = d, loop = loop_of_segment[i];
+      }
+      b.farthest = (std::max)(b.farthest, std::sqrt(nearest));
+      along.insert(loop);
+    }
+    b.one_to_one = b.one_to_one && along.size() == 1 && used.insert(*along.begin()).second;
+  }
+  return b;
 }
 
 // Distances from points of the remesh (vertices, edge midpoints, face centres) to the input
@@ -395,9 +482,7 @@ std::pair<double, double> distance_to_input(const Mesh& input, const Mesh& remes
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
   Tree tree(faces(tri).first, faces(tri).second, tri);
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(input);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = bbox_diagonal(input);
   double sum = 0, worst = 0;
   std::size_t n = 0;
   auto sample = [&](const K::Point_3& p) {
@@ -449,8 +534,13 @@ Remesh_check expect_valid_result(const std::string& name, const Mesh& m, const Q
   if(!r.has_domain) return c;
   const Mesh& out = r.remesh;
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
-  EXPECT_TRUE(CGAL::is_closed(out));
+  EXPECT_EQ(CGAL::is_closed(out), CGAL::is_closed(m));
   EXPECT_TRUE(CGAL::is_quad_mesh(out));
+  // Boundaries: as many loops, each of the remesh's on one of the input's polylines.
+  EXPECT_EQ(boundary_loops(out), boundary_loops(m));
+  const Boundary_match boundary = match_boundaries(m, out);
+  EXPECT_LT(boundary.farthest, 1e-6 * bbox_diagonal(m));
+  EXPECT_TRUE(boundary.one_to_one);
   std::size_t non_manifold = 0;
   for(auto v : out.vertices()) non_manifold += CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, out) ? 1 : 0;
   EXPECT_EQ(non_manifold, 0u);
@@ -461,13 +551,22 @@ Remesh_check expect_valid_result(const std::string& name, const Mesh& m, const Q
   EXPECT_EQ(out.number_of_faces(), cells);
   EXPECT_EQ(long(out.number_of_vertices()) - long(out.number_of_edges()) + long(out.number_of_faces()),
             long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()));
-  // Irregular vertices: exactly the corners of valence other than 4, with those valences.
-  std::multiset<std::size_t> corners, irregular;
-  for(std::size_t n = 0; n < r.domain.number_of_nodes(); ++n)
-    if(r.domain.node_valence(n) != 4) corners.insert(r.domain.node_valence(n));
-  for(auto v : out.vertices())
-    if(out.degree(v) != 4) irregular.insert(out.degree(v));
+  // Irregular vertices: inside, exactly the corners of valence other than 4, with those
+  // valences; on the boundary, the corners where other than 2 rectangles meet, with one edge
+  // more than rectangles (a boundary vertex of the remesh is regular with 3 edges).
+  std::multiset<std::size_t> corners, irregular, boundary_corners, boundary_irregular;
+  for(std::size_t n = 0; n < r.domain.number_of_nodes(); ++n) {
+    const std::size_t valence = r.domain.node_valence(n);
+    if(r.domain.is_boundary_node(n) && valence != 2) boundary_corners.insert(valence + 1);
+    else if(!r.domain.is_boundary_node(n) && valence != 4) corners.insert(valence);
+  }
+  for(auto v : out.vertices()) {
+    const bool border = bool(CGAL::is_border(v, out));
+    if(border && out.degree(v) != 3) boundary_irregular.insert(out.degree(v));
+    else if(!border && out.degree(v) != 4) irregular.insert(out.degree(v));
+  }
   EXPECT_EQ(irregular, corners);
+  EXPECT_EQ(boundary_irregular, boundary_corners);
   // The package's own extraction on the remesh: one rectangular patch per rectangle.
   const Graph again = QD::extract_separatrix_graph(out);
   EXPECT_EQ(again.number_of_patches(), r.domain.number_of_rectangles());
@@ -521,6 +620,110 @@ TEST(Remesh, ValidOnGeneratedMeshes)
     for(double edge_factor : {1.0, 0.5})
       EXPECT_EQ(expect_valid_remesh(name, m, edge_factor).quality.folded_quads, 0u) << name << ", edge factor " << edge_factor;
   });
+}
+
+// Every boundary vertex of the input stays on an unglued side of its rectangle or at a corner
+// at a boundary node (whose rectangle there may have glued sides only): none is mapped inside,
+// none across the boundary.
+std::size_t boundary_vertices_off_their_sides(const Mesh& m, const QD::Quad_domain_result<Mesh>& r,
+                                              const std::vector<QD::Domain_point>& points)
+{
+  std::size_t off = 0;
+  for(auto v : m.vertices()) {
+    if(!CGAL::is_border(v, m)) continue;
+    const QD::Domain_point& p = points[std::size_t(v)];
+    bool on_side = false;
+    for(unsigned k = 0; k < 4; ++k) {
+      const auto corner = r.domain.corner_point(p.rectangle, k);
+      on_side = on_side || (r.domain.is_boundary_node(r.domain.rectangle(p.rectangle).corners[k]) &&
+                            std::hypot(p.u - corner[0], p.v - corner[1]) < 1e-9);
+      on_side = on_side || (!r.domain.is_glued({p.rectangle, k}) &&
+                            std::abs(QD::Interpolation_domain::beyond(r.domain, p.rectangle, k, {{p.u, p.v}})) < 1e-9);
+    }
+    off += on_side ? 0 : 1;
+  }
+  return off;
+}
+
+// Meshes with boundaries through the whole of Sec. 4: unglued sides on the boundary, the
+// remesh's boundary on the input's, and every invariant of the closed case.
+Remesh_check expect_valid_open_remesh(const std::string& name, const Mesh& m)
+{
+  EXPECT_FALSE(CGAL::is_closed(m)) << name;
+  std::vector<QD::Domain_point> points;
+  const auto r = run_pipeline(m, 1.0, points);
+  EXPECT_TRUE(r.has_domain) << name << ": " << r.domain_error;
+  if(!r.has_domain) return Remesh_check();
+  std::size_t unglued = 0;
+  for(std::size_t i = 0; i < r.domain.number_of_rectangles(); ++i)
+    for(unsigned k = 0; k < 4; ++k) unglued += r.domain.is_glued({i, k}) ? 0 : 1;
+  EXPECT_GT(unglued, 0u) << name;
+  EXPECT_EQ(boundary_vertices_off_their_sides(m, r, points), 0u) << name;
+  const Remesh_check c = expect_valid_result(name, m, r, points);
+  EXPECT_EQ(c.quality.folded_quads, 0u) << name;
+  return c;
+}
+
+TEST(Remesh, ValidOnMeshesWithBoundaries)
+{
+  // Flat grids of unit quads, remeshed at their edge length: their own quads again (the sizing
+  // measures every rectangle, also those one unit wide).
+  Mesh m;
+  QD::make_quad_grid(5, 5, {{2, 2}}, m);
+  EXPECT_EQ(expect_valid_open_remesh("grid 5x5, one hole", m).faces, 24u);
+  QD::make_quad_grid(8, 6, {{2, 2}, {5, 3}}, m);
+  EXPECT_EQ(expect_valid_open_remesh("grid 8x6, two holes", m).faces, 46u);
+  QD::make_quad_grid(6, 1, {}, m);
+  EXPECT_EQ(expect_valid_open_remesh("strip 6x1", m).faces, 6u);
+  EXPECT_EQ(CGAL::simplify_quad_domain(m).domain.number_of_rectangles(), 1u); // all of it on the boundary
+  // The twisted cube without its top face, and without one quad of its bottom face.
+  make_open_box(m);
+  expect_valid_open_remesh("twisted cube 8/1, open box", m);
+  QD::make_twisted_cube(8, 1, m);
+  QD::remove_quads({2 * (3 * 8 + 3)}, m);
+  expect_valid_open_remesh("twisted cube 8/1, one quad removed", m);
+}
+
+// The faces around the first interior vertex from `start` on whose ring is all interior,
+// regular and away from the vertices in `taken` (which it joins).
+std::vector<std::size_t> regular_ring(const Mesh& m, std::size_t start, std::set<std::size_t>& taken)
+{
+  for(std::size_t i = start; i < m.number_of_vertices(); ++i) {
+    const Mesh::Vertex_index v(static_cast<Mesh::size_type>(i));
+    if(CGAL::is_border(v, m) || m.degree(v) != 4) continue;
+    std::vector<std::size_t> faces;
+    std::set<std::size_t> ring;
+    bool fine = true;
+    for(auto f : CGAL::faces_around_target(m.halfedge(v), m)) {
+      faces.push_back(std::size_t(f));
+      for(auto w : CGAL::vertices_around_face(m.halfedge(f), m)) {
+        fine = fine && !CGAL::is_border(w, m) && m.degree(w) == 4 && !taken.count(std::size_t(w));
+        for(auto x : CGAL::vertices_around_target(m.halfedge(w), m)) fine = fine && !taken.count(std::size_t(x));
+        ring.insert(std::size_t(w));
+      }
+    }
+    if(!fine) continue;
+    taken.insert(ring.begin(), ring.end());
+    return faces;
+  }
+  return {};
+}
+
+// A shared mesh cut open by two holes, the rings of faces around two regular vertices.
+TEST(Remesh, ValidOnASharedMeshCutOpen)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fertility_quad.off", m).has_errors());
+  std::set<std::size_t> taken;
+  std::vector<std::size_t> cut = regular_ring(m, m.number_of_vertices() / 3, taken);
+  const std::vector<std::size_t> second = regular_ring(m, 2 * m.number_of_vertices() / 3, taken);
+  ASSERT_EQ(cut.size(), 4u);
+  ASSERT_EQ(second.size(), 4u);
+  cut.insert(cut.end(), second.begin(), second.end());
+  QD::remove_quads(cut, m);
+  ASSERT_EQ(boundary_loops(m), 2u);
+  expect_valid_open_remesh("fertility, two holes", m);
 }
 
 // A budget that runs out mid-cycle leaves the last consistent graph: the pipeline still ends
@@ -746,11 +949,15 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
 
-  // Into the same folder, a mesh with a hole (no domain yet): the earlier run's domain,
-  // parametrization and remesh are gone, not left as if they were this run's.
+  // Into the same folder, a mesh without a domain (the belt of a cube: one patch, an annulus):
+  // the earlier run's domain, parametrization and remesh are gone, not left as if they were
+  // this run's.
   Mesh grid;
-  QD::make_quad_grid(6, 6, {{2, 2}}, grid);
-  const auto holed = dir / "grid.off";
+  QD::make_twisted_cube(8, 0, grid);
+  std::vector<std::size_t> top_and_bottom(2 * 8 * 8);
+  std::iota(top_and_bottom.begin(), top_and_bottom.end(), std::size_t(0));
+  QD::remove_quads(top_and_bottom, grid);
+  const auto holed = dir / "belt.off";
   ASSERT_TRUE(CGAL::IO::write_polygon_mesh(holed.string(), grid));
   const Tool_result no_domain = run_tool("simplify " + holed.string() + " -o " + out.string() + " --quiet");
   ASSERT_EQ(no_domain.exit_code, 0) << no_domain.err;

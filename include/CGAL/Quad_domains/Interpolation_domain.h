@@ -200,8 +200,10 @@ public:
   }
 
   /// The Edge domain of side `s` and the side glued to it, in the frame of `s.rectangle`.
+  /// \pre `d.is_glued(s)`
   static Interpolation_domain edge_domain(const Quad_domain& d, Domain_side s)
   {
+    CGAL_precondition(d.is_glued(s));
     Interpolation_domain e(edge);
     Piece a, b;
     a.rectangle = s.rectangle;
@@ -216,8 +218,10 @@ public:
 
   /// The Vertex domain of the node at corner `k` of rectangle `r`: its rectangles
   /// counter-clockwise around the node, starting there.
+  /// \pre the node is not a boundary node (its fan of rectangles closes)
   static Interpolation_domain vertex_domain(const Quad_domain& d, std::size_t r, unsigned k)
   {
+    CGAL_precondition(!d.is_boundary_node(d.rectangle(r).corners[k % 4]));
     Interpolation_domain e(vertex);
     Domain_side at{r, k % 4};
     do {
@@ -262,7 +266,8 @@ struct Laid_triangle
 
 /// \ingroup PkgQuadDomainsRef
 /// All the interpolation domains of a `Quad_domain`: one Face domain per rectangle, one Edge
-/// domain per pair of glued sides, one Vertex domain per node.
+/// domain per pair of glued sides (none across an unglued side), one Vertex domain per node
+/// inside the mesh (none at a boundary node, whose fan of rectangles does not close).
 class Interpolation_domains
 {
 public:
@@ -280,7 +285,7 @@ public:
     for(std::size_t r = 0; r < m; ++r) add(Interpolation_domain::face_domain(r));
     for(std::size_t r = 0; r < m; ++r)
       for(unsigned k = 0; k < 4; ++k) {
-        if(edge_of_side_[4 * r + k] != none) continue;
+        if(edge_of_side_[4 * r + k] != none || !d.is_glued({r, k})) continue;
         const Domain_side g = d.glued({r, k});
         edge_of_side_[4 * r + k] = edge_of_side_[4 * g.rectangle + g.side] = domains_.size();
         add(Interpolation_domain::edge_domain(d, {r, k}));
@@ -288,7 +293,7 @@ public:
     for(std::size_t r = 0; r < m; ++r)
       for(unsigned k = 0; k < 4; ++k) {
         std::size_t& v = vertex_of_node_[d.rectangle(r).corners[k]];
-        if(v != none) continue;
+        if(v != none || d.is_boundary_node(d.rectangle(r).corners[k])) continue;
         v = domains_.size();
         add(Interpolation_domain::vertex_domain(d, r, k));
       }
@@ -307,9 +312,11 @@ public:
   /// The index of the Face domain of rectangle `r`: `r` itself.
   std::size_t face_domain(std::size_t r) const { return r; }
   /// The index of the Edge domain of side `s`, the same as that of the side glued to it (its chart
-  /// is in the frame of whichever of the two comes first by rectangle, then side).
+  /// is in the frame of whichever of the two comes first by rectangle, then side); `none` for an
+  /// unglued side.
   std::size_t edge_domain(Domain_side s) const { return edge_of_side_[4 * s.rectangle + s.side]; }
-  /// The index of the Vertex domain of node `node` of the graph; `none` for a node at no corner.
+  /// The index of the Vertex domain of node `node` of the graph; `none` for a node at no corner
+  /// or on the boundary.
   std::size_t vertex_domain(std::size_t node) const { return vertex_of_node_[node]; }
   /// The domains that have rectangle `r` as a piece.
   const std::vector<std::size_t>& domains_of_rectangle(std::size_t r) const { return of_rectangle_[r]; }
@@ -385,7 +392,8 @@ public:
     return best != nullptr ? best->laid : Laid_triangle();
   }
 
-  /// The point `p` and, when it lies on sides, the same point in the rectangles glued there.
+  /// The point `p` and, when it lies on sides, the same point in the rectangles glued there
+  /// (none across an unglued side).
   std::vector<Domain_point> equivalents(const Domain_point& p) const
   {
     const Quad_domain& d = *domain_;
@@ -395,7 +403,7 @@ public:
       const auto& size = d.rectangle(q.rectangle).size;
       const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
       for(unsigned k = 0; k < 4; ++k) {
-        if(std::abs(Interpolation_domain::beyond(d, q.rectangle, k, {q.u, q.v})) > eps) continue;
+        if(std::abs(Interpolation_domain::beyond(d, q.rectangle, k, {q.u, q.v})) > eps || !d.is_glued({q.rectangle, k})) continue;
         const std::array<double, 2> x = d.across({q.rectangle, k}, q.u, q.v);
         const Domain_point o{d.glued({q.rectangle, k}).rectangle, x[0], x[1]};
         bool known = false;

@@ -1,6 +1,7 @@
 // The abstract domain of Sec. 4.1: one rectangle per patch of the simplified graph, each side
 // one arc of the graph, glued to exactly one side of one rectangle by a rotation by a multiple
-// of 90 degrees plus a translation; corners meet at the graph's nodes.
+// of 90 degrees plus a translation, or to none when its arc lies on the mesh's boundary;
+// corners meet at the graph's nodes.
 #ifndef CGAL_QUAD_DOMAINS_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_QUAD_DOMAIN_H
 
@@ -50,6 +51,8 @@ class Quad_domain
 public:
   /// The index of no rectangle, patch or side (e.g. `Domain_point::rectangle` of a point not placed).
   static constexpr std::size_t none = std::size_t(-1);
+  /// What `Rectangle::glued` holds for a side on the mesh's boundary: no side (rectangle `none`).
+  static constexpr Domain_side unglued{none, 0};
 
   /// A rectangle of the domain, [0, w] x [0, h] in its own (u, v) frame, standing for one patch of the graph.
   struct Rectangle
@@ -57,7 +60,9 @@ public:
     std::size_t patch = none;            ///< the patch of the graph
     std::array<std::size_t, 4> darts{};  ///< the graph's dart along each side, counter-clockwise
     std::array<std::size_t, 4> corners{}; ///< the graph node at corner k: (0,0), (w,0), (w,h), (0,h)
-    std::array<Domain_side, 4> glued{};  ///< the side that each side is glued to
+    /// The side that each side is glued to; `Quad_domain::unglued` for a side on the mesh's
+    /// boundary (its arc has this rectangle on one side only).
+    std::array<Domain_side, 4> glued{};
     std::array<std::size_t, 2> size{{0, 0}}; ///< integer width and height, 0 until sized
   };
 
@@ -69,8 +74,13 @@ public:
   std::size_t rectangle_of_patch(std::size_t patch) const { return rectangle_of_patch_[patch]; }
   /// The side that lies along a dart of the graph (the rectangle on the dart's left).
   Domain_side side_of_dart(std::size_t dart) const { return side_of_dart_[dart]; }
-  /// The side that side `s` is glued to (the other side of its arc).
+  /// The side that side `s` is glued to (the other side of its arc); `unglued` on the boundary.
   Domain_side glued(Domain_side s) const { return rectangles_[s.rectangle].glued[s.side]; }
+  /// Whether side `s` is glued to a side (its arc is not on the mesh's boundary).
+  bool is_glued(Domain_side s) const { return glued(s).rectangle != none; }
+  /// Whether a node is an end of a side on the boundary: its rectangles make a fan that does
+  /// not close, and its valence counts them (2 where the boundary is straight).
+  bool is_boundary_node(std::size_t node) const { return boundary_node_[node] != 0; }
   /// The number of nodes of the graph (node indices are those of the graph).
   std::size_t number_of_nodes() const { return node_valence_.size(); }
   /// How many rectangle corners meet at a node of the graph.
@@ -109,8 +119,10 @@ public:
   /// those of the rectangle glued there, so that the shared side lines up (the rectangle itself
   /// lands outside the other one, across the side). A rotation by `quarter_turns(s)` quarter
   /// turns plus a translation.
+  /// \pre `is_glued(s)`
   std::array<double, 2> across(Domain_side s, double u, double v) const
   {
+    CGAL_precondition(is_glued(s));
     const Domain_side g = glued(s);
     const std::array<double, 2> from = corner_point(s.rectangle, s.side), to = corner_point(g.rectangle, g.side + 1);
     const std::array<double, 2> d = rotate(quarter_turns(s), u - from[0], v - from[1]);
@@ -123,14 +135,15 @@ public:
 
   /// The point `p` brought into the rectangle where it lies: while it is beyond a side of its
   /// rectangle, it is carried across the side it is farthest beyond (four times at most, so a
-  /// point far beyond a corner of valence other than 4 lands near it, maybe still outside).
+  /// point far beyond a corner of valence other than 4 lands near it, maybe still outside). A
+  /// point beyond an unglued side stays there, outside its rectangle: nothing is across.
   Domain_point settled(Domain_point p) const
   {
     for(int steps = 0; steps < 4; ++steps) {
       const double w = double(rectangles_[p.rectangle].size[0]), h = double(rectangles_[p.rectangle].size[1]);
       const std::array<double, 4> beyond{{-p.v, p.u - w, p.v - h, -p.u}};
       const unsigned side = unsigned(std::max_element(beyond.begin(), beyond.end()) - beyond.begin());
-      if(!(beyond[side] > 0)) break;
+      if(!(beyond[side] > 0) || !is_glued({p.rectangle, side})) break;
       const std::array<double, 2> q = across({p.rectangle, side}, p.u, p.v);
       p = Domain_point{glued({p.rectangle, side}).rectangle, q[0], q[1]};
     }
@@ -156,14 +169,15 @@ private:
   std::vector<std::size_t> rectangle_of_patch_;
   std::vector<Domain_side> side_of_dart_;
   std::vector<std::size_t> node_valence_;
+  std::vector<char> boundary_node_;
   std::vector<std::size_t> side_class_; // per 4 * rectangle + side
   std::size_t number_of_classes_ = 0;
 };
 
 /// \ingroup PkgQuadDomainsRef
-/// The domain of a separatrix graph whose patches are all rectangles (Sec. 4.1). Throws
-/// `std::invalid_argument` naming a patch that is not one (or an arc on the boundary: domains of
-/// meshes with boundary are not built yet).
+/// The domain of a separatrix graph whose patches are all rectangles (Sec. 4.1); a side whose arc
+/// lies on the mesh's boundary is `Quad_domain::unglued`. Throws `std::invalid_argument` naming a
+/// patch that is not one.
 template <class PolygonMesh>
 Quad_domain make_quad_domain(const Separatrix_graph<PolygonMesh>& graph)
 {
@@ -194,17 +208,16 @@ Quad_domain make_quad_domain(const Separatrix_graph<PolygonMesh>& graph)
   }
   for(Quad_domain::Rectangle& r : d.rectangles_)
     for(unsigned k = 0; k < 4; ++k) {
-      const Domain_side g = d.side_of_dart_[Separatrix_graph<PolygonMesh>::opposite_dart(r.darts[k])];
-      if(g.rectangle == none) {
-        std::ostringstream m;
-        m << "arc " << r.darts[k] / 2 << " of the separatrix graph has a patch on one side only (a boundary)";
-        throw std::invalid_argument(m.str());
-      }
-      r.glued[k] = g;
+      // No rectangle across: the arc is on the boundary (side_of_dart_ of such a dart is unglued).
+      r.glued[k] = d.side_of_dart_[Separatrix_graph<PolygonMesh>::opposite_dart(r.darts[k])];
     }
   d.node_valence_.assign(graph.number_of_nodes(), 0);
+  d.boundary_node_.assign(graph.number_of_nodes(), 0);
   for(const Quad_domain::Rectangle& r : d.rectangles_)
-    for(std::size_t n : r.corners) ++d.node_valence_[n];
+    for(unsigned k = 0; k < 4; ++k) {
+      ++d.node_valence_[r.corners[k]];
+      if(r.glued[k].rectangle == none) d.boundary_node_[r.corners[k]] = d.boundary_node_[r.corners[(k + 1) % 4]] = 1;
+    }
 
   // Side classes: union-find over the 4 sides of every rectangle.
   std::vector<std::size_t> parent(4 * d.rectangles_.size());
@@ -218,7 +231,7 @@ Quad_domain make_quad_domain(const Separatrix_graph<PolygonMesh>& graph)
     for(unsigned k = 0; k < 4; ++k) {
       if(k < 2) join(4 * r + k, 4 * r + k + 2);
       const Domain_side g = d.rectangles_[r].glued[k];
-      join(4 * r + k, 4 * g.rectangle + g.side);
+      if(g.rectangle != none) join(4 * r + k, 4 * g.rectangle + g.side); // unglued: through the opposite side only
     }
   std::vector<std::size_t> class_of_root(parent.size(), none);
   d.side_class_.resize(parent.size());

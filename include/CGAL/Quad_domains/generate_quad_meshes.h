@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -174,6 +175,36 @@ void make_quad_grid(std::size_t nx, std::size_t ny, const std::vector<std::pair<
   if(quads.empty()) throw std::invalid_argument("grid: every quad is a hole");
   mesh.clear();
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, quads, mesh);
+}
+
+/// \ingroup PkgQuadDomainsRef
+/// Cuts `mesh` open: removes the faces whose positions in the order of `faces(mesh)` are listed
+/// in `positions` (out of range ones ignored), and the vertices left without a face, and
+/// rebuilds it compact (faces in order, vertices in the order the faces first use them). The top face of
+/// `make_twisted_cube(n, t, m)` is made of the quads at odd positions below `2 n^2`.
+/// \pre what is left is a manifold polygon mesh (no two removed faces meet at a vertex alone)
+template <class PolygonMesh>
+void remove_quads(const std::vector<std::size_t>& positions, PolygonMesh& mesh)
+{
+  typedef typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type Point;
+  const std::set<std::size_t> removed(positions.begin(), positions.end());
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  std::map<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, std::size_t> renumber;
+  std::size_t position = 0;
+  for(auto f : faces(mesh)) {
+    if(removed.count(position++)) continue;
+    std::vector<std::size_t> polygon;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
+      const auto known = renumber.emplace(v, points.size());
+      if(known.second) points.push_back(get(CGAL::vertex_point, mesh, v));
+      polygon.push_back(known.first->second);
+    }
+    polygons.push_back(std::move(polygon));
+  }
+  if(polygons.empty()) throw std::invalid_argument("remove_quads: every face is removed");
+  mesh.clear();
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
 }
 
 } // namespace Quad_domains

@@ -3,7 +3,8 @@
 // made once for both rectangles and those at a corner once at the node, so the remesh is
 // watertight and pure quad, and its irregular vertices are the domain's corners of valence
 // other than 4. Samples of folded quads are then moved a little, on the surface, until the
-// quads unfold.
+// quads unfold. Samples on an unglued side (the mesh's boundary) interpolate the boundary
+// vertices along it and never move, so the remesh's boundary lies on the input's.
 #ifndef CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 
@@ -32,14 +33,15 @@ namespace Quad_domains {
 struct Remesh_statistics
 {
   /// Samples moved off their integer point (within 0.45 units of it along u and v, maybe
-  /// across a side; never those at corners) to unfold the quads around them.
+  /// across a glued side; never those at corners or on unglued sides) to unfold the quads around them.
   std::size_t moved_samples = 0;
 };
 
 namespace internal {
 
 // A sample of the remesh: the integer point of a rectangle it was made at, and how far it has
-// moved from there (which may take it across a side). Samples at corners stay there.
+// moved from there (which may take it across a side). Samples at corners and on the boundary
+// stay there.
 struct Sample_site
 {
   std::size_t rectangle = 0;
@@ -156,6 +158,70 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
   return std::size_t(std::count(moved.begin(), moved.end(), char(1)));
 }
 
+// The samples on the unglued sides, on the input's boundary: each between the two boundary
+// vertices along the side whose positions bracket it (the smoothing keeps those vertices on
+// the side), in the triangle of M that holds their edge; fixed, so that the unfolding never
+// moves them off the boundary. `sample[r][i * (h + 1) + j]` is the vertex at (i, j) of rectangle r.
+template <class PolygonMesh, class VertexPointMap, class Vertex, class Hit>
+void place_boundary_samples(const Separatrix_graph<PolygonMesh>& graph, const VertexPointMap& vpm, const Quad_domain& domain,
+                            const Quad_domain_parametrization& parametrization,
+                            const std::vector<std::vector<Vertex>>& sample, std::vector<Hit>& hit,
+                            std::vector<Sample_site>& site)
+{
+  const PolygonMesh& mesh = graph.mesh();
+  const auto& index = graph.indices();
+  std::vector<std::vector<std::size_t>> triangles_of_face(index.face_bound());
+  for(std::size_t t = 0; t < parametrization.triangles.size(); ++t)
+    triangles_of_face[parametrization.triangles[t].face].push_back(t);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) {
+      if(domain.is_glued({r, k})) continue;
+      const Quad_domain::Rectangle& rect = domain.rectangle(r);
+      const std::size_t length = rect.size[k % 2], h = rect.size[1];
+      // The side's halfedges from corner k to corner k + 1, the rectangle on their left.
+      auto chain = graph.arc(rect.darts[k] / 2).halfedges;
+      if(!Separatrix_graph<PolygonMesh>::is_forward_dart(rect.darts[k])) {
+        std::reverse(chain.begin(), chain.end());
+        for(auto& e : chain) e = opposite(e, mesh);
+      }
+      const std::array<double, 2> a = domain.corner_point(r, k), b = domain.corner_point(r, k + 1);
+      const double direction[2] = {(b[0] - a[0]) / double(length), (b[1] - a[1]) / double(length)};
+      // The position along the side of each vertex of the chain; by arc length for a vertex
+      // whose point is not in this rectangle (there should be none but the corners).
+      std::vector<double> at(chain.size() + 1, 0.0), arc(chain.size() + 1, 0.0);
+      for(std::size_t i = 0; i < chain.size(); ++i)
+        arc[i + 1] = arc[i] + std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(chain[i], mesh)), get(vpm, target(chain[i], mesh)))));
+      at.back() = double(length);
+      for(std::size_t i = 1; i < chain.size(); ++i) {
+        const Domain_point& p = parametrization.vertex_points[index(source(chain[i], mesh))];
+        at[i] = p.rectangle == r    ? (p.u - a[0]) * direction[0] + (p.v - a[1]) * direction[1]
+                : arc.back() > 0 ? double(length) * arc[i] / arc.back() : 0.0;
+      }
+      std::size_t i = 0;
+      for(std::size_t step = 0; step <= length; ++step) {
+        const double x = double(step);
+        while(i + 1 < chain.size() && at[i + 1] <= x) ++i;
+        const double span = at[i + 1] - at[i];
+        const double lambda = span > 0 ? (std::min)(1.0, (std::max)(0.0, (x - at[i]) / span)) : 0.0;
+        const std::size_t from = index(source(chain[i], mesh)), to = index(target(chain[i], mesh));
+        Hit best;
+        for(std::size_t t : triangles_of_face[index(face(chain[i], mesh))]) {
+          const auto& tv = parametrization.triangles[t].vertices;
+          if(std::find(tv.begin(), tv.end(), from) == tv.end() || std::find(tv.begin(), tv.end(), to) == tv.end()) continue;
+          best.found = true;
+          best.depth = 0;
+          best.triangle = t;
+          for(unsigned c = 0; c < 3; ++c) best.weights[c] = tv[c] == from ? 1 - lambda : tv[c] == to ? lambda : 0.0;
+        }
+        if(!best.found) continue; // left to the locator
+        const double u = a[0] + x * direction[0], v = a[1] + x * direction[1];
+        const std::size_t s = std::size_t(std::llround(u)) * (h + 1) + std::size_t(std::llround(v));
+        hit[std::size_t(sample[r][s])] = best;
+        site[std::size_t(sample[r][s])] = Sample_site{r, std::round(u), std::round(v), 0, 0, true};
+      }
+    }
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
@@ -168,7 +234,9 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
 /// stretched unevenly within a unit square, four samples can make a folded quad (a reflex corner
 /// or a bow tie, see `measure_quad_mesh()`); the samples of such quads are then moved a little
 /// off their integer points, still on the surface as `parametrization` places them, until the
-/// quads unfold or no move helps (`Remesh_statistics::moved_samples`).
+/// quads unfold or no move helps (`Remesh_statistics::moved_samples`). On a mesh with
+/// boundaries, the samples on unglued sides interpolate the boundary vertices along the side
+/// and are never moved: the remesh's boundary loops lie on the input's, one for one.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{unfold_quads}
 ///     \cgalParamDescription{whether to move samples to unfold quads; if `false`, every sample is at its integer point}
@@ -207,7 +275,8 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
   for(std::size_t n = 0; n < graph.number_of_nodes(); ++n) node_vertex[n] = out.add_vertex();
   std::vector<std::vector<Remesh_vertex>> arc_samples(graph.number_of_arcs());
   for(std::size_t a = 0; a < graph.number_of_arcs(); ++a) {
-    const Domain_side s = domain.side_of_dart(2 * a);
+    // Its size from either rectangle; an arc on the boundary has one only.
+    const Domain_side s = domain.side_of_dart(domain.side_of_dart(2 * a).rectangle != Quad_domain::none ? 2 * a : 2 * a + 1);
     const std::size_t steps = domain.rectangle(s.rectangle).size[s.side % 2];
     arc_samples[a].push_back(node_vertex[graph.arc(a).source_node]);
     for(std::size_t t = 1; t < steps; ++t) arc_samples[a].push_back(out.add_vertex());
@@ -252,6 +321,7 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
         site[v] = internal::Sample_site{r, double(i), double(j), 0, 0, (i == 0 || i == w) && (j == 0 || j == h)};
       }
   }
+  internal::place_boundary_samples(graph, vpm, domain, parametrization, sample, hit, site);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const long h = long(domain.rectangle(r).size[1]);
     for(std::size_t k = 0; k < sample[r].size(); ++k)

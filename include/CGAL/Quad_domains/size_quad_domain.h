@@ -13,6 +13,7 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -131,7 +132,11 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 /// The length of each rectangle side of `domain` on the surface as `parametrization` maps it
 /// (`side_lengths[4 * rectangle + side]`): the rectangle's size along the side times the mean
 /// stretch along that direction of the triangles mapped into the rectangle alone (weighted by their area
-/// in the domain). Sizing again from these (Sec. 4.6) follows the parametrization as the
+/// in the domain): those laid in its Face domain. When there are none (a rectangle one unit wide
+/// whose triangles all reach across it and are laid in Edge domains), its sides get length 0,
+/// which counts in their classes' means; on a mesh with boundaries (a domain with an unglued
+/// side), where such strips along the boundary are common, those triangles that its Face domain
+/// holds measure it instead. (Closed meshes keep the former rule, and so their sizes.) Sizing again from these (Sec. 4.6) follows the parametrization as the
 /// smoothing moved it, instead of the separatrices' staircases on the mesh.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
@@ -154,17 +159,13 @@ std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Q
   const Interpolation_domains domains(domain);
   std::vector<double> area(domain.number_of_rectangles(), 0);
   std::vector<std::array<double, 2>> stretch(domain.number_of_rectangles(), {{0, 0}});
-  for(const Parametrized_triangle& t : parametrization.triangles) {
-    const auto& points = parametrization.vertex_points;
-    const Laid_triangle l = domains.lay({{points[t.vertices[0]], points[t.vertices[1]], points[t.vertices[2]]}});
-    if(l.domain == Laid_triangle::none || domains[l.domain].kind() != Interpolation_domain::face) continue;
-    const std::size_t r = domains[l.domain].piece(0).rectangle;
+  auto add = [&](std::size_t r, const Laid_triangle& l, const Parametrized_triangle& t) {
     const auto& a = l.uv[0];
     const auto& b = l.uv[1];
     const auto& c = l.uv[2];
     const double e[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
     const double det = e[0][0] * e[1][1] - e[0][1] * e[1][0];
-    if(!(det > 0)) continue;
+    if(!(det > 0)) return;
     const auto p0 = get(vpm, by_index[t.vertices[0]]);
     const auto d1 = get(vpm, by_index[t.vertices[1]]) - p0, d2 = get(vpm, by_index[t.vertices[2]]) - p0;
     // J = [d1 d2] E^-1; its columns are the surface's images of the unit steps along u and v.
@@ -174,6 +175,38 @@ std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Q
       stretch[r][std::size_t(axis)] += 0.5 * det * std::sqrt(CGAL::to_double(column.squared_length()));
     }
     area[r] += 0.5 * det;
+  };
+  const auto& points = parametrization.vertex_points;
+  auto corners_of = [&](const Parametrized_triangle& t) {
+    return std::array<Domain_point, 3>{{points[t.vertices[0]], points[t.vertices[1]], points[t.vertices[2]]}};
+  };
+  std::vector<Laid_triangle> laid;
+  laid.reserve(parametrization.triangles.size());
+  for(const Parametrized_triangle& t : parametrization.triangles) {
+    laid.push_back(domains.lay(corners_of(t)));
+    const Laid_triangle& l = laid.back();
+    if(l.domain == Laid_triangle::none || domains[l.domain].kind() != Interpolation_domain::face) continue;
+    add(domains[l.domain].piece(0).rectangle, l, t);
+  }
+  // On a mesh with boundaries, a rectangle none of whose triangles was laid in its Face domain
+  // (one unit wide, say, each triangle across it from side to side and laid in an Edge domain):
+  // its triangles that its Face domain holds. Not on closed meshes, whose sizes stay as they were.
+  bool open = false;
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) open = open || !domain.is_glued({r, k});
+  std::vector<char> unmeasured(domain.number_of_rectangles(), 0);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) unmeasured[r] = open && !(area[r] > 0) ? 1 : 0;
+  for(std::size_t i = 0; i < laid.size(); ++i) {
+    if(laid[i].domain == Laid_triangle::none || domains[laid[i].domain].kind() == Interpolation_domain::face) continue;
+    const Interpolation_domain& e = domains[laid[i].domain];
+    std::vector<std::size_t> tried;
+    for(std::size_t piece = 0; piece < e.number_of_pieces(); ++piece) {
+      const std::size_t r = e.piece(piece).rectangle;
+      if(!unmeasured[r] || std::find(tried.begin(), tried.end(), r) != tried.end()) continue;
+      tried.push_back(r);
+      const Laid_triangle l = domains.lay_in(domains.face_domain(r), corners_of(parametrization.triangles[i]));
+      if(l.domain != Laid_triangle::none) add(r, l, parametrization.triangles[i]);
+    }
   }
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     for(unsigned k = 0; k < 4; ++k) {

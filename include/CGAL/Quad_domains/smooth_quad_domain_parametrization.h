@@ -7,7 +7,9 @@
 // with; a move goes first towards the minimum of the Dirichlet energy (one sparse solve per
 // domain), then vertex by vertex down the conformal energy. Every move is shortened until it
 // folds no triangle and lowers the energy of the triangles laid in their interpolation
-// domains, so the total never increases.
+// domains, so the total never increases. Vertices on the mesh's boundary stay where the initial
+// parametrization put them, on their unglued side at its arc length, and no move may take a
+// vertex beyond an unglued side (there is nothing across).
 #ifndef CGAL_QUAD_DOMAINS_SMOOTH_QUAD_DOMAIN_PARAMETRIZATION_H
 #define CGAL_QUAD_DOMAINS_SMOOTH_QUAD_DOMAIN_PARAMETRIZATION_H
 
@@ -18,6 +20,7 @@
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <Eigen/Sparse>
@@ -113,7 +116,10 @@ public:
       if(domain.kind() == Interpolation_domain::edge) {
         const Quad_domain::Rectangle& r = d.rectangle(domain.piece(0).rectangle);
         const unsigned k = domain.piece(0).anchor;
-        inside = inside || chosen[domains_.vertex_domain(r.corners[k])] || chosen[domains_.vertex_domain(r.corners[(k + 1) % 4])];
+        for(std::size_t node : {r.corners[k], r.corners[(k + 1) % 4]}) {
+          const std::size_t v = domains_.vertex_domain(node); // none at a boundary node
+          inside = inside || (v != Interpolation_domains::none && chosen[v]);
+        }
       }
       on_boundary_[e] = inside ? 0 : on_boundary_[e] + 1;
     }
@@ -295,6 +301,14 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
   const auto start = std::chrono::steady_clock::now();
   const auto progress = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::smoothing_progress),
                                                            [](const Smoothing_progress&) {});
+  std::vector<char> on_mesh_boundary(points.size(), 0);
+  for(auto v : vertices(mesh)) on_mesh_boundary[graph.indices()(v)] = is_border(v, mesh) ? 1 : 0;
+  // A point that a move left beyond an unglued side (Quad_domain::settled() keeps it there).
+  auto off_domain = [&](const Domain_point& p) {
+    const auto& size = domain.rectangle(p.rectangle).size;
+    const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
+    return p.u < -eps || p.v < -eps || p.u > double(size[0]) + eps || p.v > double(size[1]) + eps;
+  };
   std::vector<std::size_t> home(points.size());
   for(std::size_t v = 0; v < points.size(); ++v) home[v] = points[v].rectangle;
 
@@ -329,7 +343,7 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
     std::vector<std::vector<std::size_t>> free_of(domains.size());
     std::size_t free_count = 0;
     for(std::size_t v = 0; v < points.size(); ++v) {
-      if(neighbours[v].empty()) continue;
+      if(neighbours[v].empty() || on_mesh_boundary[v]) continue;
       for(std::size_t e : member[v]) {
         if(e == none) break;
         bool inside = true;
@@ -440,7 +454,10 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
           trial[k] = lay(touched[k]);
           x.add(energy_of(touched[k], trial[k]), flipped(trial[k]), trial[k].domain == Laid_triangle::none);
         }
-        for(std::size_t i = 0; i < free.size(); ++i) x.energy += trial_pulled[i] = snaps.penalty(free[i], points[free[i]]);
+        for(std::size_t i = 0; i < free.size(); ++i) {
+          x.energy += trial_pulled[i] = snaps.penalty(free[i], points[free[i]]);
+          x.unlaid += off_domain(points[free[i]]) ? 1 : 0; // never taken: none is off before
+        }
         return x;
       };
       auto keep_trial = [&]() {

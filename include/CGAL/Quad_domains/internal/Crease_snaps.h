@@ -129,7 +129,7 @@ public:
   {
     if(chart.metric({{1, 1}}) != 1.0) return false;
     const Quad_domain& d = domains_.quad_domain();
-    for(const Domain_side t : {s, d.glued(s)})
+    for(const Domain_side t : {s, d.is_glued(s) ? d.glued(s) : s})
       for(std::size_t i = 0; i < chart.number_of_pieces(); ++i) {
         if(chart.piece(i).rectangle != t.rectangle) continue;
         const std::array<double, 2> p = d.corner_point(t.rectangle, t.side), q = d.corner_point(t.rectangle, t.side + 1);
@@ -168,6 +168,7 @@ private:
   Domain_side canonical(Domain_side s) const
   {
     const Domain_side g = domains_.quad_domain().glued(s);
+    if(g == Quad_domain::unglued) return s;
     return (g.rectangle < s.rectangle || (g.rectangle == s.rectangle && g.side < s.side)) ? g : s;
   }
 
@@ -214,7 +215,7 @@ private:
         x = local(s, q.u, q.v);
         if(!found || std::abs(x[1]) < std::abs(out[1])) out = x, found = true;
       }
-      if(q.rectangle == g.rectangle) {
+      if(g != Quad_domain::unglued && q.rectangle == g.rectangle) {
         const std::array<double, 2> y = local(g, q.u, q.v);
         x = {length - y[0], -y[1]};
         if(!found || std::abs(x[1]) < std::abs(out[1])) out = x, found = true;
@@ -238,7 +239,7 @@ private:
     if(coordinates(s, same, x)) return segment_distance(s, x);
     const Quad_domain& d = domains_.quad_domain();
     const auto& a = d.rectangle(s.rectangle).size;
-    const auto& b = d.rectangle(d.glued(s).rectangle).size;
+    const auto& b = d.rectangle(d.is_glued(s) ? d.glued(s).rectangle : s.rectangle).size;
     return double((std::max)(a[0] + a[1], b[0] + b[1]));
   }
 

@@ -81,7 +81,7 @@ public:
       for(const Domain_point& p : at)
         for(unsigned k = 0; k < 4; ++k) {
           const std::size_t node = d.rectangle(p.rectangle).corners[k];
-          if(d.node_valence(node) == 4) continue;
+          if(d.node_valence(node) == 4 || d.is_boundary_node(node)) continue; // regular, or no Vertex domain
           const std::array<double, 2> corner = d.corner_point(p.rectangle, k);
           if(std::hypot(p.u - corner[0], p.v - corner[1]) > near) continue;
           const std::size_t e = domains.vertex_domain(node);
@@ -159,7 +159,7 @@ private:
     std::size_t e = Interpolation_domains::none;
     for(unsigned k = 0; k < 4; ++k) {
       const std::size_t node = domain_.rectangle(r).corners[k];
-      if(domain_.node_valence(node) == 4 || !domains_[domains_.vertex_domain(node)].is_injective()) continue;
+      if(domain_.node_valence(node) == 4 || domain_.is_boundary_node(node) || !domains_[domains_.vertex_domain(node)].is_injective()) continue;
       const std::array<double, 2> corner = domain_.corner_point(r, k);
       if(std::hypot(u - corner[0], v - corner[1]) <= prefer_radius_) e = domains_.vertex_domain(node);
     }
