@@ -52,7 +52,7 @@ enum class Input_issue_kind
   zero_length_edge,
   zero_area_face,
   duplicate_position,       // two vertices at one position
-  isolated_vertex           // a vertex no face uses
+  isolated_vertex           // a vertex no face uses (keep it last: Input_report counts kinds up to it)
 };
 
 /// The name of the enumerator, e.g. "non_quad_face".
@@ -148,7 +148,8 @@ struct Input_report
   }
 
 private:
-  static constexpr std::size_t number_of_kinds = 13;
+  // isolated_vertex is the last enumerator of Input_issue_kind.
+  static constexpr std::size_t number_of_kinds = static_cast<std::size_t>(Input_issue_kind::isolated_vertex) + 1;
   static constexpr std::size_t no_summary = static_cast<std::size_t>(-1);
 
   static std::size_t slot(Input_issue_kind k) { return static_cast<std::size_t>(k); }
