@@ -28,6 +28,44 @@ typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef Mesh::Vertex_index vertex_descriptor;
 typedef CGAL::Quad_domains::Separatrix_graph<Mesh> Graph;
 
+// The faces around the first interior vertex from `start` on whose ring is all interior,
+// regular and away from the vertices in `taken` (which it joins).
+inline std::vector<std::size_t> regular_ring(const Mesh& m, std::size_t start, std::set<std::size_t>& taken)
+{
+  for(std::size_t i = start; i < m.number_of_vertices(); ++i) {
+    const Mesh::Vertex_index v(static_cast<Mesh::size_type>(i));
+    if(CGAL::is_border(v, m) || m.degree(v) != 4) continue;
+    std::vector<std::size_t> faces;
+    std::set<std::size_t> ring;
+    bool fine = true;
+    for(auto f : CGAL::faces_around_target(m.halfedge(v), m)) {
+      faces.push_back(std::size_t(f));
+      for(auto w : CGAL::vertices_around_face(m.halfedge(f), m)) {
+        fine = fine && !CGAL::is_border(w, m) && m.degree(w) == 4 && !taken.count(std::size_t(w));
+        for(auto x : CGAL::vertices_around_target(m.halfedge(w), m)) fine = fine && !taken.count(std::size_t(x));
+        ring.insert(std::size_t(w));
+      }
+    }
+    if(!fine) continue;
+    taken.insert(ring.begin(), ring.end());
+    return faces;
+  }
+  return {};
+}
+
+// Cuts `m` open by two holes: the rings of faces around two regular vertices, a third and
+// two thirds of the way through the vertices. False when no such rings are found.
+inline bool cut_two_holes(Mesh& m)
+{
+  std::set<std::size_t> taken;
+  std::vector<std::size_t> cut = regular_ring(m, m.number_of_vertices() / 3, taken);
+  const std::vector<std::size_t> second = regular_ring(m, 2 * m.number_of_vertices() / 3, taken);
+  if(cut.size() != 4 || second.size() != 4) return false;
+  cut.insert(cut.end(), second.begin(), second.end());
+  CGAL::Quad_domains::remove_quads(cut, m);
+  return true;
+}
+
 // Calls f(name, mesh) on the generated meshes the suites share: the paper's twisted cubes 8/1
 // and 16/3 and a helical torus with two collapses.
 template <class F>

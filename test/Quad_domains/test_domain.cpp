@@ -684,44 +684,13 @@ TEST(Remesh, ValidOnMeshesWithBoundaries)
   expect_valid_open_remesh("twisted cube 8/1, one quad removed", m);
 }
 
-// The faces around the first interior vertex from `start` on whose ring is all interior,
-// regular and away from the vertices in `taken` (which it joins).
-std::vector<std::size_t> regular_ring(const Mesh& m, std::size_t start, std::set<std::size_t>& taken)
-{
-  for(std::size_t i = start; i < m.number_of_vertices(); ++i) {
-    const Mesh::Vertex_index v(static_cast<Mesh::size_type>(i));
-    if(CGAL::is_border(v, m) || m.degree(v) != 4) continue;
-    std::vector<std::size_t> faces;
-    std::set<std::size_t> ring;
-    bool fine = true;
-    for(auto f : CGAL::faces_around_target(m.halfedge(v), m)) {
-      faces.push_back(std::size_t(f));
-      for(auto w : CGAL::vertices_around_face(m.halfedge(f), m)) {
-        fine = fine && !CGAL::is_border(w, m) && m.degree(w) == 4 && !taken.count(std::size_t(w));
-        for(auto x : CGAL::vertices_around_target(m.halfedge(w), m)) fine = fine && !taken.count(std::size_t(x));
-        ring.insert(std::size_t(w));
-      }
-    }
-    if(!fine) continue;
-    taken.insert(ring.begin(), ring.end());
-    return faces;
-  }
-  return {};
-}
-
 // A shared mesh cut open by two holes, the rings of faces around two regular vertices.
 TEST(Remesh, ValidOnASharedMeshCutOpen)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
   Mesh m;
   ASSERT_FALSE(QD::read_quad_mesh(dir + "/fertility_quad.off", m).has_errors());
-  std::set<std::size_t> taken;
-  std::vector<std::size_t> cut = regular_ring(m, m.number_of_vertices() / 3, taken);
-  const std::vector<std::size_t> second = regular_ring(m, 2 * m.number_of_vertices() / 3, taken);
-  ASSERT_EQ(cut.size(), 4u);
-  ASSERT_EQ(second.size(), 4u);
-  cut.insert(cut.end(), second.begin(), second.end());
-  QD::remove_quads(cut, m);
+  ASSERT_TRUE(cut_two_holes(m));
   ASSERT_EQ(boundary_loops(m), 2u);
   expect_valid_open_remesh("fertility, two holes", m);
 }

@@ -22,23 +22,40 @@ namespace QD = CGAL::Quad_domains;
 typedef std::vector<halfedge_descriptor> Chain;
 
 // Everything that must hold after a cycle: R1-R4, the same singular nodes with every port
-// used exactly once, all patches rectangles, P = X + S - 2c + 2g, and a lower energy.
+// used exactly once, the boundary separatrices split exactly at the boundary nodes, all
+// patches rectangles, P = X + B/2 + S - 2c + 2g on a closed mesh (B ends free on the
+// boundary), P - X - B/2 as in the input on any mesh, and a lower energy.
 struct Cycle_checker
 {
   const Mesh* mesh;
-  std::multiset<halfedge_descriptor> ports; // of the input
+  std::multiset<halfedge_descriptor> ports; // of the input, at singular vertices
   std::set<vertex_descriptor> singular;
+  long twice_p_minus_x_minus_half_b; // 2P - 2X - B of the input
   double last_energy;
   std::size_t cycles = 0;
+  std::set<vertex_descriptor> free_ends_seen; // every regular boundary vertex where some cycle ended a separatrix
 
   Cycle_checker(const Mesh& m, const Graph& g, double energy) : mesh(&m), last_energy(energy)
   {
+    std::size_t b = 0;
     for(const auto& s : g.separatrices()) {
-      ports.insert(s.halfedges.front());
-      ports.insert(m.opposite(s.halfedges.back()));
+      if(s.on_boundary) continue;
+      for(halfedge_descriptor h : {s.halfedges.front(), m.opposite(s.halfedges.back())}) {
+        if(free_end(h))
+          ++b;
+        else
+          ports.insert(h);
+      }
     }
     for(auto v : m.vertices())
       if(g.is_singular(v)) singular.insert(v);
+    twice_p_minus_x_minus_half_b = 2 * long(g.number_of_patches()) - 2 * long(g.number_of_crossings()) - long(b);
+  }
+
+  bool free_end(halfedge_descriptor h) const
+  {
+    const vertex_descriptor v = mesh->source(h);
+    return mesh->is_border(v) && mesh->degree(v) == 3;
   }
 
   void operator()(const std::vector<Chain>& chains, const QD::Cycle_report& report)
@@ -49,18 +66,40 @@ struct Cycle_checker
     last_energy = report.energy;
     EXPECT_EQ(check_rules(*mesh, chains), 0u);
     std::multiset<halfedge_descriptor> used;
+    std::set<vertex_descriptor> ends, boundary_nodes;
+    std::size_t b = 0;
     for(const Chain& c : chains) {
-      used.insert(c.front());
-      used.insert(mesh->opposite(c.back()));
+      const bool on_boundary = std::all_of(c.begin(), c.end(), [&](halfedge_descriptor h) { return mesh->is_border(mesh->edge(h)); });
+      for(halfedge_descriptor h : {c.front(), mesh->opposite(c.back())}) {
+        if(on_boundary) {
+          boundary_nodes.insert(mesh->source(h));
+        } else if(free_end(h)) {
+          ++b;
+          EXPECT_TRUE(ends.insert(mesh->source(h)).second); // one end per boundary vertex
+          free_ends_seen.insert(mesh->source(h));
+        } else {
+          used.insert(h);
+        }
+      }
+      if(on_boundary) { // it ends at the first boundary node: none inside it
+        for(std::size_t i = 0; i + 1 < c.size(); ++i) {
+          EXPECT_FALSE(singular.count(mesh->target(c[i])));
+          EXPECT_FALSE(ends.count(mesh->target(c[i])));
+        }
+      }
     }
     EXPECT_TRUE(used == ports);
+    for(vertex_descriptor v : ends) EXPECT_TRUE(boundary_nodes.count(v)); // the boundary is split there
     const Graph g(*mesh, chains);
+    EXPECT_EQ(2 * long(g.number_of_patches()) - 2 * long(g.number_of_crossings()) - long(b), twice_p_minus_x_minus_half_b);
     std::set<vertex_descriptor> s;
     for(std::size_t n = 0; n < g.number_of_nodes(); ++n)
       if(g.node(n).kind == QD::Node_kind::singular) s.insert(g.node(n).vertex);
     EXPECT_TRUE(s == singular);
     EXPECT_EQ(check_graph(*mesh, g, false), g.number_of_patches());
-    EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
+    if(g.number_of_boundary_loops() == 0) {
+      EXPECT_EQ(long(g.number_of_patches()), long(g.number_of_crossings()) + g.patch_floor());
+    }
     EXPECT_EQ(g.number_of_crossings(), report.crossings);
     EXPECT_EQ(g.number_of_patches(), report.patches);
   }
@@ -68,7 +107,8 @@ struct Cycle_checker
 
 // Simplifies `g` with `np`, checking every cycle.
 template <class NamedParameters>
-QD::Simplification_statistics simplify_checked(const Mesh& m, Graph& g, const NamedParameters& np)
+QD::Simplification_statistics simplify_checked(const Mesh& m, Graph& g, const NamedParameters& np,
+                                               std::set<vertex_descriptor>* free_ends_seen = nullptr)
 {
   Cycle_checker checker(m, g, QD::measure_separatrix_graph(g, np).energy(5));
   const std::size_t before = g.number_of_patches();
@@ -83,6 +123,7 @@ QD::Simplification_statistics simplify_checked(const Mesh& m, Graph& g, const Na
   }
   EXPECT_LE(st.energy_after, st.energy_before + 1e-6);
   EXPECT_NEAR(st.energy_after, QD::measure_separatrix_graph(g, np).energy(5), 1e-6);
+  if(free_ends_seen != nullptr) *free_ends_seen = checker.free_ends_seen;
   return st;
 }
 
@@ -158,6 +199,68 @@ TEST(Simplify, BoundaryStaysAsItIs)
   for(const auto& s : g.separatrices()) {
     if(s.on_boundary) {
       EXPECT_TRUE(boundary.count(s.halfedges));
+    }
+  }
+}
+
+// Where the separatrices of `g` end free on the boundary: regular boundary vertices.
+std::set<vertex_descriptor> free_ends(const Mesh& m, const Graph& g)
+{
+  std::set<vertex_descriptor> ends;
+  for(const auto& s : g.separatrices())
+    if(!s.on_boundary)
+      for(vertex_descriptor v : {m.source(s.halfedges.front()), m.target(s.halfedges.back())})
+        if(m.is_border(v) && m.degree(v) == 3) ends.insert(v);
+  return ends;
+}
+
+TEST(Simplify, BoundaryEndsSlide)
+{
+  // A separatrix that ends on the boundary has one port: a cycle may end it elsewhere on the
+  // boundary, or reconnect it to a port. Every cycle keeps the invariants (Cycle_checker).
+  struct Case
+  {
+    std::string name;
+    Mesh mesh;
+    bool slides;      // some cycle ends a separatrix where none ended before
+    bool fewer_ends;  // the result has fewer separatrices ending on the boundary
+  };
+  std::vector<Case> cases;
+  cases.push_back({"twisted cube 8/1, one quad removed", Mesh(), false, false});
+  QD::make_twisted_cube(8, 1, cases.back().mesh);
+  QD::remove_quads({2 * (3 * 8 + 3)}, cases.back().mesh);
+  cases.push_back({"helical torus, two holes", Mesh(), false, true});
+  QD::make_helical_torus(24, 16, 5, {{3, 3}, {15, 10}}, cases.back().mesh);
+  ASSERT_TRUE(cut_two_holes(cases.back().mesh));
+  cases.push_back({"twisted cube 16/3, two holes", Mesh(), true, true});
+  QD::make_twisted_cube(16, 3, cases.back().mesh);
+  ASSERT_TRUE(cut_two_holes(cases.back().mesh));
+  const std::string dir = shared_quad_dir();
+  if(!dir.empty()) {
+    cases.push_back({"fertility, two holes", Mesh(), false, true});
+    ASSERT_FALSE(QD::read_quad_mesh(dir + "/fertility_quad.off", cases.back().mesh).has_errors());
+    ASSERT_TRUE(cut_two_holes(cases.back().mesh));
+  }
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Mesh& m = c.mesh;
+    Graph g = QD::extract_separatrix_graph(m);
+    const std::set<vertex_descriptor> before = free_ends(m, g);
+    const std::size_t patches = g.number_of_patches();
+    std::set<vertex_descriptor> seen;
+    const QD::Simplification_statistics st = simplify_checked(m, g, QD::parameters::drift_weight(5.0), &seen);
+    const std::set<vertex_descriptor> after = free_ends(m, g);
+    std::size_t moved = 0;
+    for(vertex_descriptor v : seen) moved += before.count(v) ? 0 : 1;
+    std::cout << c.name << ": " << patches << " -> " << g.number_of_patches() << " patches in " << st.cycles
+              << " cycles; separatrices ending on the boundary " << before.size() << " -> " << after.size() << "; "
+              << moved << " boundary vertices where a cycle ended one and none ended before\n";
+    EXPECT_LT(g.number_of_patches(), patches);
+    if(c.slides) {
+      EXPECT_GT(moved, 0u);
+    }
+    if(c.fewer_ends) {
+      EXPECT_LT(after.size(), before.size());
     }
   }
 }

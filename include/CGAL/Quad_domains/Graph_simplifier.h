@@ -7,6 +7,7 @@
 #include <CGAL/Quad_domains/internal/Path_search.h>
 #include <CGAL/Quad_domains/internal/Separatrix_layout.h>
 #include <CGAL/Quad_domains/internal/Worker_thread.h>
+#include <CGAL/Quad_domains/internal/trace_separatrices.h>
 #include <CGAL/Quad_domains/parameters.h>
 
 #include <algorithm>
@@ -58,10 +59,10 @@ struct Simplification_statistics
 struct Cycle_report
 {
   std::size_t cycle;            ///< successful cycles so far
-  double energy;                ///< total energy `k * drift + extension` of the current separatrices
-  std::size_t separatrices;     ///< number of current separatrices
+  double energy;                ///< total energy `k * drift + extension` of the current separatrices off the boundary
+  std::size_t separatrices;     ///< number of current separatrices off the boundary
   std::size_t crossings;        ///< crossings of the current separatrices: vertices with two passages
-  std::size_t patches; ///< crossings + patches - crossings of the input: P - X stays as it is
+  std::size_t patches; ///< from the crossings X and free ends B: P - X - B/2 stays as it is (Euler)
   double seconds;      ///< since the simplification started
   std::size_t openings_tried = 0; ///< in the current scan of opening moves
   std::size_t openings = 0;       ///< in that scan
@@ -95,7 +96,7 @@ public:
     unsigned threads = std::thread::hardware_concurrency() > 1 ? 2 : 1; // searches run side by side
     std::function<void(const std::vector<Chain>&, const Cycle_report&)> cycle_visitor;
     std::function<void(const Cycle_report&)> progress;
-    long patches_minus_crossings = 0; // of the input graph, for the reports
+    long patch_offset = 0; // 2P - 2X - B of the input graph (B: free ends), for the reports
   };
 
   Graph_simplifier(Layout& layout, const Settings& settings)
@@ -154,11 +155,15 @@ public:
     return stats_;
   }
 
+  /// The separatrices of the current graph: the live ones, then the boundary split at its nodes.
   std::vector<Chain> alive_chains() const
   {
     std::vector<Chain> chains;
     for(Id s = 0; s < layout_.number_of_separatrices(); ++s)
       if(layout_.separatrix(s).alive) chains.push_back(layout_.separatrix(s).halfedges);
+    if(layout_.has_border())
+      append_boundary_separatrices(layout_.mesh(), layout_.indices(),
+                                   [&](typename Layout::vertex_descriptor v) { return layout_.is_singular(v); }, chains);
     return chains;
   }
 
@@ -166,7 +171,7 @@ private:
   Cycle_report report() const
   {
     return Cycle_report{stats_.cycles, layout_.total_energy(), layout_.alive_count(), layout_.crossing_count(),
-                        std::size_t(long(layout_.crossing_count()) + settings_.patches_minus_crossings),
+                        std::size_t((2 * long(layout_.crossing_count()) + long(layout_.free_end_count()) + settings_.patch_offset) / 2),
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()};
   }
 
@@ -175,7 +180,7 @@ private:
   {
     Id deleted = none; // killed by the move (opening, continuation)
     Id created = none; // added by the move (continuation, closing)
-    halfedge_descriptor open[2];
+    halfedge_descriptor open[2]; // the ports left open; open[1], or both, null when fewer
   };
 
   // Opening moves, the most energetic separatrix first: the largest decrease (Sec. 3.4).
@@ -275,8 +280,7 @@ private:
     const std::size_t count_before = layout_.number_of_separatrices();
     Applied a;
     a.deleted = opening;
-    a.open[0] = layout_.first_port(opening);
-    a.open[1] = layout_.last_port(opening);
+    set_open(a, layout_.first_port(opening), layout_.last_port(opening));
     layout_.kill(opening);
     if(seen_no_worse(layout_.total_energy())) {
       ++stats_.rejected_as_seen;
@@ -296,7 +300,9 @@ private:
 
   // Sec. 3.4-3.6: list the valid moves from the two open ports; a valid closing move is
   // taken at once; else the continuations, best resulting cycle energy first, depth first,
-  // undoing each that leads nowhere.
+  // undoing each that leads nowhere. On a mesh with boundary there may be one open port (the
+  // deleted separatrix ended free on the boundary), and a move may end a separatrix on the
+  // boundary: with two ports open that closes one of them, and the search goes on from the other.
   bool depth_first(std::vector<Applied>& stack)
   {
     if(out_of_budget()) return false;
@@ -304,7 +310,7 @@ private:
       ++stats_.cycle_budget_hits;
       return false;
     }
-    const halfedge_descriptor open0 = stack.back().open[0], open1 = stack.back().open[1];
+    const halfedge_descriptor open0 = stack.back().open[0], open1 = stack.back().open[1]; // open1 may be null
     const double budget = cycle_start_energy_ - layout_.total_energy(); // minus the cycle's change
     // Resulting total energy of each move.
     auto result_energy = [&](const Candidate& c) {
@@ -315,7 +321,9 @@ private:
     std::vector<std::array<std::size_t, 3>> tried;
     for(int pass = 0; pass < 2; ++pass) {
       const std::size_t wanted = pass == 0 ? first_moves : 0;
-      if(worker_ != nullptr) {
+      if(open1 == halfedge_descriptor()) {
+        ports_[0].enumerate(open0, open1, budget, settings_.enumeration, wanted);
+      } else if(worker_ != nullptr) {
         worker_->start([&] { ports_[1].enumerate(open1, open0, budget, settings_.enumeration, wanted); });
         try {
           ports_[0].enumerate(open0, open1, budget, settings_.enumeration, wanted);
@@ -330,18 +338,23 @@ private:
       }
       std::vector<Candidate> candidates;
       double below = std::numeric_limits<double>::infinity(); // every continuation changing less was found
-      for(Port_enumeration& p : ports_) {
+      const std::size_t searched = open1 == halfedge_descriptor() ? 1 : 2;
+      for(std::size_t k = 0; k < searched; ++k) {
+        Port_enumeration& p = ports_[k];
         candidates.insert(candidates.end(), std::make_move_iterator(p.found.begin()), std::make_move_iterator(p.found.end()));
         stats_.open_corridors += p.open_corridor ? 1 : 0;
         below = (std::min)(below, p.search.found_below());
       }
-      stats_.path_searches += 2;
+      stats_.path_searches += searched;
 
       std::vector<std::size_t> order(candidates.size());
-      for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::vector<char> closes(candidates.size());
+      for(std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+        closes[i] = closes_cycle(candidates[i], open0, open1) ? 1 : 0;
+      }
       std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const bool ca = candidates[a].deleted == none, cb = candidates[b].deleted == none;
-        if(ca != cb) return ca; // closing moves first
+        if(closes[a] != closes[b]) return closes[a] > closes[b]; // closing moves first
         return result_energy(candidates[a]) < result_energy(candidates[b]);
       });
 
@@ -357,7 +370,6 @@ private:
         tried.push_back(key);
         if(!(result_energy(c) < cycle_start_energy_ - energy_tolerance)) continue;
         if(c.deleted != none && !layout_.separatrix(c.deleted).alive) continue;
-        const bool closing = c.deleted == none;
         Applied a = apply(c, open0, open1);
         if(seen_no_worse(layout_.total_energy())) {
           ++stats_.rejected_as_seen;
@@ -368,7 +380,7 @@ private:
         ++cycle_moves_;
         remember();
         stack.push_back(a);
-        if(closing) return true;
+        if(a.open[0] == halfedge_descriptor()) return true; // no port left open: the cycle is closed
         if(depth_first(stack)) return true;
         undo(stack.back());
         stack.pop_back();
@@ -380,17 +392,41 @@ private:
     return false;
   }
 
+  // The ports open after move `c`: the other open port unless `c` closes it, and the far end of
+  // the separatrix a continuation deletes unless that end is free on the boundary.
+  std::array<halfedge_descriptor, 2> open_after(const Candidate& c, halfedge_descriptor open0, halfedge_descriptor open1) const
+  {
+    const halfedge_descriptor other = c.from == open0 ? open1 : open0;
+    if(c.deleted == none) return {c.to == other ? halfedge_descriptor() : other, halfedge_descriptor()};
+    const halfedge_descriptor freed =
+        layout_.first_port(c.deleted) == c.to ? layout_.last_port(c.deleted) : layout_.first_port(c.deleted);
+    return {other, freed};
+  }
+
+  bool closes_cycle(const Candidate& c, halfedge_descriptor open0, halfedge_descriptor open1) const
+  {
+    const std::array<halfedge_descriptor, 2> left = open_after(c, open0, open1);
+    return left[0] == halfedge_descriptor() && (left[1] == halfedge_descriptor() || layout_.is_free_end(left[1]));
+  }
+
+  // The open ports of `a`, null for none: the first one set if any. A free end is not open.
+  void set_open(Applied& a, halfedge_descriptor p, halfedge_descriptor q) const
+  {
+    if(p != halfedge_descriptor() && layout_.is_free_end(p)) p = halfedge_descriptor();
+    if(q != halfedge_descriptor() && layout_.is_free_end(q)) q = halfedge_descriptor();
+    if(p == halfedge_descriptor()) std::swap(p, q);
+    a.open[0] = p;
+    a.open[1] = q;
+  }
+
   Applied apply(const Candidate& c, halfedge_descriptor open0, halfedge_descriptor open1)
   {
     Applied a;
-    const halfedge_descriptor other = c.from == open0 ? open1 : open0;
+    const std::array<halfedge_descriptor, 2> left = open_after(c, open0, open1);
+    set_open(a, left[0], left[1]);
     if(c.deleted != none) {
       a.deleted = c.deleted;
-      const halfedge_descriptor freed =
-          layout_.first_port(c.deleted) == c.to ? layout_.last_port(c.deleted) : layout_.first_port(c.deleted);
       layout_.kill(c.deleted);
-      a.open[0] = other;
-      a.open[1] = freed;
     }
     a.created = layout_.add(c.path);
     return a;

@@ -3,6 +3,7 @@
 #define CGAL_QUAD_DOMAINS_EXTRACT_SEPARATRIX_GRAPH_H
 
 #include <CGAL/Quad_domains/Separatrix_graph.h>
+#include <CGAL/Quad_domains/internal/trace_separatrices.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -12,27 +13,6 @@
 
 namespace CGAL {
 namespace Quad_domains {
-namespace internal {
-
-// Walks from the outgoing halfedge `h` straight through regular vertices (leaving by the
-// halfedge opposite to the one it came in by) until `stop(vertex)` holds.
-template <class PolygonMesh, class Stop, class Step>
-std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>
-trace_chain(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& mesh,
-            const Stop& stop, const Step& step)
-{
-  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> chain{h};
-  const std::size_t bound = num_halfedges(mesh);
-  while(!stop(target(h, mesh))) {
-    h = step(h);
-    chain.push_back(h);
-    CGAL_assertion_msg(chain.size() <= bound, "a separatrix does not end");
-    if(chain.size() > bound) break;
-  }
-  return chain;
-}
-
-} // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
 /// Traces the separatrices of the quad mesh `mesh` and returns their graph (Sec. 3.8).
@@ -70,7 +50,7 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
                                     CGAL::Static_boolean_property_map<edge_descriptor, false>());
 
   const internal::Mesh_indices<PolygonMesh> index(mesh);
-  std::vector<char> singular(index.vertex_bound(), 0), boundary_node(index.vertex_bound(), 0);
+  std::vector<char> singular(index.vertex_bound(), 0);
   std::vector<char> used(index.halfedge_bound(), 0);
   for(auto v : vertices(mesh)) singular[index(v)] = internal::is_irregular(v, mesh) ? 1 : 0;
 
@@ -113,35 +93,11 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
     if(!singular[index(v)]) continue;
     for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) {
       if(used[index(h)] || is_border_edge(h, mesh)) continue;
-      std::vector<halfedge_descriptor> chain = internal::trace_chain(h, mesh, interior_stop, straight);
-      const auto end = target(chain.back(), mesh);
-      if(!singular[index(end)]) boundary_node[index(end)] = 1; // a separatrix ends on the boundary
-      keep(std::move(chain));
+      keep(internal::trace_chain(h, mesh, interior_stop, straight));
     }
   }
 
-  // Boundary separatrices: runs of boundary edges between boundary nodes.
-  for(auto v : vertices(mesh))
-    if(singular[index(v)] && is_border(v, mesh)) boundary_node[index(v)] = 1;
-  const auto along_boundary = [&](halfedge_descriptor h) {
-    // The next boundary edge: after a border halfedge its successor, else the turn to the border side.
-    return is_border(h, mesh) ? next(h, mesh) : internal::right_turn(h, mesh);
-  };
-  const auto boundary_stop = [&](typename GT::vertex_descriptor w) { return boundary_node[index(w)] != 0; };
-  auto trace_boundary = [&](halfedge_descriptor h) {
-    keep(internal::trace_chain(h, mesh, boundary_stop, along_boundary));
-  };
-  for(auto v : vertices(mesh)) {
-    if(!boundary_node[index(v)]) continue;
-    for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh))
-      if(!used[index(h)] && is_border_edge(h, mesh)) trace_boundary(h);
-  }
-  for(halfedge_descriptor h : halfedges(mesh)) {
-    if(used[index(h)] || !is_border(h, mesh)) continue;
-    boundary_node[index(source(h, mesh))] = 1; // anchor of a loop without nodes
-    trace_boundary(h);
-  }
-
+  internal::append_boundary_separatrices(mesh, index, [&](typename GT::vertex_descriptor v) { return singular[index(v)] != 0; }, chains);
   return Separatrix_graph<PolygonMesh>(mesh, std::move(chains), ecm);
 }
 

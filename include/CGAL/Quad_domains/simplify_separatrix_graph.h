@@ -56,8 +56,11 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 /// deletes a separatrix, reconnects open ports along new staircase separatrices that obey R1-R4,
 /// and closes, lowering the energy `k * drift + extension`; the search is depth first with
 /// rollback, and configurations (pairings of ports) seen before with lower or equal energy are
-/// rejected. The singular nodes and their ports stay as they are, and so do the separatrices
-/// along the boundary. `graph` is replaced by the simplified graph.
+/// rejected. The singular nodes and their ports stay as they are, and so does the boundary. An
+/// interior separatrix that ends at a regular boundary vertex has one port: moves may end it
+/// anywhere else on the boundary, and may end a separatrix between two ports on the boundary at
+/// both ends instead; the boundary separatrices are split again at the boundary nodes of the
+/// result. `graph` is replaced by the simplified graph.
 ///
 /// The named parameters come from `CGAL::Quad_domains::parameters`:
 /// \cgalNamedParamsBegin
@@ -187,17 +190,31 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
   settings.enumeration = choose_parameter(get_parameter(np, internal_np::candidate_enumeration), settings.enumeration);
   settings.cycle_visitor = choose_parameter(get_parameter(np, internal_np::cycle_visitor), settings.cycle_visitor);
   settings.progress = choose_parameter(get_parameter(np, internal_np::progress), settings.progress);
-  settings.patches_minus_crossings = long(graph.number_of_patches()) - long(graph.number_of_crossings());
-
   const Separatrix_energy<PolygonMesh> energy(mesh, graph.indices(), k, np);
   internal::Separatrix_layout<PolygonMesh> layout(mesh, graph.indices(), energy);
-  // Boundary separatrices stay as they are; crease ones too when frozen (Sec. 3.7).
-  for(const auto& s : graph.separatrices())
-    layout.add(s.halfedges, s.on_boundary || (features == Feature_handling::freeze && s.on_crease));
+  // The interior separatrices; crease ones stay as they are when frozen (Sec. 3.7). The
+  // boundary ones are traced again at the end, between the boundary nodes of the result.
+  Separatrix_measure boundary_before;
+  for(const auto& s : graph.separatrices()) {
+    if(s.on_boundary)
+      boundary_before += energy.measure(s.halfedges);
+    else
+      layout.add(s.halfedges, features == Feature_handling::freeze && s.on_crease);
+  }
+  settings.patch_offset = 2 * long(graph.number_of_patches()) - 2 * long(graph.number_of_crossings()) -
+                          long(layout.free_end_count());
 
   internal::Graph_simplifier<PolygonMesh> simplifier(layout, settings);
-  const Simplification_statistics stats = simplifier.run();
+  Simplification_statistics stats = simplifier.run();
   std::vector<Chain> chains = simplifier.alive_chains();
+  // The statistics measure the whole graph, as measure_separatrix_graph() does.
+  Separatrix_measure boundary_after;
+  for(const Chain& c : chains)
+    if(is_border_edge(c.front(), mesh)) boundary_after += energy.measure(c); // interior ones use no boundary edge
+  stats.energy_before += boundary_before.energy(k);
+  stats.drift_before += boundary_before.drift;
+  stats.energy_after += boundary_after.energy(k);
+  stats.drift_after += boundary_after.drift;
   graph = Separatrix_graph<PolygonMesh>(mesh, std::move(chains), ecm);
   return stats;
 }

@@ -7,6 +7,8 @@
 // goes straight through a vertex at most one other separatrix crosses, and never through a
 // singular vertex. Continuations end at a port used by a separatrix that the move deletes:
 // that separatrix (the path's tag) counts as gone, but only one may (DESIGN.md, first trap).
+// On a mesh with boundary a path may also end at a regular boundary vertex: a free end, which
+// closes its open port alone, or the free end of the separatrix it deletes.
 #ifndef CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
 #define CGAL_QUAD_DOMAINS_INTERNAL_PATH_SEARCH_H
 
@@ -100,8 +102,9 @@ struct Move_candidate
   typedef typename Separatrix_layout<PolygonMesh>::Id Id;
 
   halfedge_descriptor from; // the open port the new separatrix leaves by
-  halfedge_descriptor to;   // the port it enters: its last halfedge is opposite(to)
+  halfedge_descriptor to;   // the port or free end it enters: its last halfedge is opposite(to)
   Id deleted;               // the separatrix a continuation deletes; none for a closing move
+                            // (to the other open port, or to the boundary: `to` a free end)
   std::vector<halfedge_descriptor> path;
   double energy = 0;        // of the new separatrix
 };
@@ -191,6 +194,7 @@ private:
     clear_states();
     settled_tagged_.clear();
     found_.clear();
+    boundary_closings_ = 0;
     double max_tag_energy = 0;
     auto widen = [&](Id s) {
       if(taggable(s)) max_tag_energy = (std::max)(max_tag_energy, layout_->separatrix(s).energy);
@@ -211,7 +215,9 @@ private:
       const Label label = labels_[top];
       // Every later path costs at least this, so changes at least this minus the largest
       // energy a move can delete: when the wanted moves all change less, stop.
-      if(wanted_ > 0 && best_changes_.size() == wanted_ && (closing_apart_ || label.cost >= budget_) &&
+      const bool closings_found = (closing_apart_ && (!layout_->has_border() || boundary_closings_ == max_boundary_closings)) ||
+                                  label.cost >= budget_;
+      if(wanted_ > 0 && best_changes_.size() == wanted_ && closings_found &&
          label.cost - max_tag_energy_ >= best_changes_.back()) {
         found_below_ = label.cost - max_tag_energy_;
         break;
@@ -223,11 +229,10 @@ private:
       if(times++ == 0 && label.tag == none) touched_.push_back(state_of(label));
       const vertex_descriptor x = target(label.h, *mesh_);
       if(footprint_ != nullptr) note(x);
-      if(layout_->is_singular(x)) {
+      if(layout_->is_singular(x) || layout_->is_on_border(x)) {
         if(label.transverse == 0) accept(top, out);
         continue;
       }
-      if(layout_->is_on_border(x)) continue; // boundaries: a later stage
       expand(top);
     }
     if(outranked_ && best_changes_.size() == wanted_)
@@ -460,7 +465,12 @@ private:
     const halfedge_descriptor port = opposite(l.h, *mesh_);
     Id deleted = none;
     if(l.tag == none) {
-      if(port != other_open_ || closing_apart_) return;
+      if(layout_->is_free_end(port)) {
+        // Ending on the boundary closes this port alone: the cheapest few, under the budget.
+        if(!(l.cost < budget_) || boundary_closings_ == max_boundary_closings) return;
+      } else if(port != other_open_ || closing_apart_) {
+        return;
+      }
     } else {
       if(layout_->port_owner(port) != l.tag) return;
       deleted = l.tag;
@@ -474,6 +484,7 @@ private:
       return;
     }
     found_.push_back(port);
+    if(deleted == none && layout_->is_free_end(port)) ++boundary_closings_;
     out.push_back(Candidate{from_, port, deleted, std::move(path), l.cost});
     if(deleted != none && wanted_ > 0) {
       best_changes_.insert(std::upper_bound(best_changes_.begin(), best_changes_.end(), l.cost - layout_->separatrix(deleted).energy),
@@ -535,6 +546,10 @@ private:
   unsigned footprint_stamp_ = 0;
   unsigned labels_per_state_, current_labels_ = 1;
   std::size_t self_rejections_ = 0;
+  // Paths from a port to the boundary kept per search, the cheapest first: each ends the
+  // port's part of the cycle, so a few suffice, and the boundary may be long.
+  static constexpr std::size_t max_boundary_closings = 4;
+  std::size_t boundary_closings_ = 0;
   double untagged_bound_ = 0, budget_ = 0, max_tag_energy_ = 0;
   std::size_t wanted_ = 0;
   std::vector<double> best_changes_; // the least changes of continuations found, at most wanted_

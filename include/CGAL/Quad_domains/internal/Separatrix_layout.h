@@ -68,6 +68,7 @@ public:
     for(vertex_descriptor v : vertices(mesh)) {
       singular_[index(v)] = is_irregular(v, mesh) ? 1 : 0;
       border_[index(v)] = is_border(v, mesh) ? 1 : 0;
+      has_border_ = has_border_ || border_[index(v)] != 0;
       if(singular_[index(v)])
         for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) hash_ ^= port_hash(h); // all open
     }
@@ -79,6 +80,15 @@ public:
 
   bool is_singular(vertex_descriptor v) const { return singular_[(*index_)(v)] != 0; }
   bool is_on_border(vertex_descriptor v) const { return border_[(*index_)(v)] != 0; }
+  bool has_border() const { return has_border_; }
+  /// Whether the end of a separatrix by `h` (a first or last port) is free on the boundary: a
+  /// regular boundary vertex, where a move may end a separatrix anywhere else on the boundary
+  /// instead. The other ends are ports of singular vertices, which moves keep connected.
+  bool is_free_end(halfedge_descriptor h) const
+  {
+    const std::size_t v = (*index_)(source(h, *mesh_));
+    return border_[v] != 0 && singular_[v] == 0;
+  }
   Id edge_owner(halfedge_descriptor h) const { return edge_owner_[(*index_)(h)]; }
   /// The separatrix leaving by port `h`, or `none` when the port is open.
   Id port_owner(halfedge_descriptor h) const { return port_owner_[(*index_)(h)]; }
@@ -102,7 +112,10 @@ public:
   std::size_t alive_count() const { return alive_; }
   /// Vertices with two passages.
   std::size_t crossing_count() const { return crossings_; }
-  /// XOR of a hash per pair of connected ports and per open port (Sec. 3.6).
+  /// Ends free on the boundary, of the live separatrices.
+  std::size_t free_end_count() const { return free_ends_; }
+  /// XOR of a hash per pair of connected ports and per open port (Sec. 3.6); a free end counts
+  /// as a port, so where on the boundary a separatrix ends is part of its configuration.
   std::uint64_t configuration_hash() const { return hash_; }
 
   /// Lays a new separatrix; returns its id.
@@ -135,6 +148,7 @@ public:
     });
     set_port(first_port(s), none);
     set_port(last_port(s), none);
+    free_ends_ -= free_ends(s);
     toggle_hash(s);
   }
 
@@ -157,6 +171,7 @@ public:
     });
     set_port(first_port(s), s);
     set_port(last_port(s), s);
+    free_ends_ += free_ends(s);
     toggle_hash(s);
   }
 
@@ -206,6 +221,7 @@ private:
   };
 
   void set_port(halfedge_descriptor h, Id s) { port_owner_[(*index_)(h)] = s; }
+  std::size_t free_ends(Id s) const { return (is_free_end(first_port(s)) ? 1 : 0) + (is_free_end(last_port(s)) ? 1 : 0); }
 
   // The terms of a separatrix in the hash: its pair in, its two ports no longer open (or back).
   void toggle_hash(Id s) { hash_ ^= pair_hash(first_port(s), last_port(s)) ^ port_hash(first_port(s)) ^ port_hash(last_port(s)); }
@@ -215,12 +231,13 @@ private:
   const Separatrix_energy<PolygonMesh>* energy_;
   std::vector<Separatrix> separatrices_;
   std::vector<Id> edge_owner_;  // per halfedge, both of an edge
-  std::vector<Id> port_owner_;  // per halfedge leaving a singular vertex
+  std::vector<Id> port_owner_;  // per halfedge leaving a singular vertex, or a free end
   std::vector<Vertex_passages> passages_;
   std::vector<char> singular_, border_;
   std::vector<Steps> steps_;
   double total_energy_ = 0;
-  std::size_t alive_ = 0, crossings_ = 0;
+  std::size_t alive_ = 0, crossings_ = 0, free_ends_ = 0;
+  bool has_border_ = false;
   std::uint64_t hash_ = 0;
 };
 

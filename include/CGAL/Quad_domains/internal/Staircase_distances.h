@@ -83,6 +83,7 @@ public:
     std::size_t ports = 0;
     for(vertex_descriptor v : vertices(layout.mesh()))
       if(layout.is_singular(v)) ports += degree(v, layout.mesh());
+      else if(layout.is_on_border(v)) ++ports; // a free end, into which a deleted separatrix may be reached
     enabled_ = states_ < (std::size_t(1) << 32) && ports * states_ <= max_entries;
     if(enabled_) build_graph();
   }
@@ -96,7 +97,7 @@ public:
   Staircase_distances& operator=(const Staircase_distances&) = delete;
 
   /// Per state, a lower bound on the energy of the steps still needed to enter the singular
-  /// vertex by port `port` (its last halfedge opposite(port), an F step): the cheapest such
+  /// vertex by port `port`, or the free end `port` (its last halfedge opposite(port), an F step): the cheapest such
   /// staircase on the bare mesh, exact where it is below `radius`; elsewhere the bound is at
   /// least `radius`. So a search that only asks whether a path can arrive under `radius`
   /// decides the same as with the whole table. Null when there are no tables. Safe to call
