@@ -335,6 +335,7 @@ void expect_consistent_interpolation_domains(const std::string& name, const Mesh
   EXPECT_EQ(vertex_domains, interior_nodes);
   EXPECT_EQ(2 * edge_domains, glued_sides);
   EXPECT_EQ(edges_across_boundary, 0u);
+  EXPECT_EQ(d.has_boundary(), glued_sides < 4 * d.number_of_rectangles());
   EXPECT_EQ(round_trip, 0u) << "of " << checked;
   EXPECT_EQ(homes, 0u);
   EXPECT_EQ(seams, 0u) << "of " << sides;

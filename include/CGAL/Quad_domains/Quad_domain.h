@@ -81,6 +81,8 @@ public:
   /// Whether a node is an end of a side on the boundary: its rectangles make a fan that does
   /// not close, and its valence counts them (2 where the boundary is straight).
   bool is_boundary_node(std::size_t node) const { return boundary_node_[node] != 0; }
+  /// Whether some side is on the mesh's boundary (glued to none).
+  bool has_boundary() const { return std::find(boundary_node_.begin(), boundary_node_.end(), 1) != boundary_node_.end(); }
   /// The number of nodes of the graph (node indices are those of the graph).
   std::size_t number_of_nodes() const { return node_valence_.size(); }
   /// How many rectangle corners meet at a node of the graph.

@@ -134,7 +134,7 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 /// stretch along that direction of the triangles mapped into the rectangle alone (weighted by their area
 /// in the domain): those laid in its Face domain. When there are none (a rectangle one unit wide
 /// whose triangles all reach across it and are laid in Edge domains), its sides get length 0,
-/// which counts in their classes' means; on a mesh with boundaries (a domain with an unglued
+/// which counts in their classes' means; on a mesh with boundaries (`Quad_domain::has_boundary()`: an unglued
 /// side), where such strips along the boundary are common, those triangles that its Face domain
 /// holds measure it instead. (Closed meshes keep the former rule, and so their sizes.) Sizing again from these (Sec. 4.6) follows the parametrization as the
 /// smoothing moved it, instead of the separatrices' staircases on the mesh.
@@ -191,9 +191,7 @@ std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Q
   // On a mesh with boundaries, a rectangle none of whose triangles was laid in its Face domain
   // (one unit wide, say, each triangle across it from side to side and laid in an Edge domain):
   // its triangles that its Face domain holds. Not on closed meshes, whose sizes stay as they were.
-  bool open = false;
-  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
-    for(unsigned k = 0; k < 4; ++k) open = open || !domain.is_glued({r, k});
+  const bool open = domain.has_boundary();
   std::vector<char> unmeasured(domain.number_of_rectangles(), 0);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) unmeasured[r] = open && !(area[r] > 0) ? 1 : 0;
   for(std::size_t i = 0; i < laid.size(); ++i) {
