@@ -66,6 +66,23 @@ inline bool cut_two_holes(Mesh& m)
   return true;
 }
 
+// Removes from `m` the strip of quads through face `start`, across the edge of its first
+// halfedge and on across opposite edges until the strip closes: `m` cut along a loop. False
+// when the strip runs into the boundary.
+inline bool remove_quad_strip(Mesh& m, std::size_t start)
+{
+  const Mesh::Face_index first(static_cast<Mesh::size_type>(start));
+  std::set<std::size_t> strip;
+  Mesh::Halfedge_index h = m.halfedge(first);
+  do {
+    strip.insert(std::size_t(m.face(h)));
+    h = m.opposite(m.next(m.next(h)));
+    if(m.is_border(h)) return false;
+  } while(m.face(h) != first);
+  CGAL::Quad_domains::remove_quads(std::vector<std::size_t>(strip.begin(), strip.end()), m);
+  return true;
+}
+
 // Calls f(name, mesh) on the generated meshes the suites share: the paper's twisted cubes 8/1
 // and 16/3 and a helical torus with two collapses.
 template <class F>

@@ -685,6 +685,34 @@ TEST(Remesh, ValidOnMeshesWithBoundaries)
   expect_valid_open_remesh("twisted cube 8/1, one quad removed", m);
 }
 
+// Tori without singular vertices cut along a loop (a strip of quads removed): a cylinder whose
+// two boundary loops have no singular vertex. The anchor of the first one sends a separatrix
+// across, and the cylinder becomes one rectangle glued to itself along that separatrix.
+TEST(Remesh, ValidOnToriCutAlongALoop)
+{
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("torus grid 24 x 16 cut along a loop", Mesh());
+  QD::make_helical_torus(24, 16, 0, {}, meshes.back().second);
+  const std::string dir = shared_quad_dir();
+  if(!dir.empty()) {
+    meshes.emplace_back("torus_regular cut along a loop", Mesh());
+    ASSERT_FALSE(QD::read_quad_mesh(dir + "/torus_regular_quad.off", meshes.back().second).has_errors());
+  }
+  for(auto& [name, m] : meshes) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(remove_quad_strip(m, 0));
+    ASSERT_EQ(boundary_loops(m), 2u);
+    const Graph g = QD::extract_separatrix_graph(m);
+    EXPECT_EQ(g.number_of_singular_nodes(), 0u);
+    EXPECT_EQ(g.number_of_anchors(), 1u);
+    EXPECT_EQ(g.number_of_patches(), 1u);
+    EXPECT_EQ(g.number_of_rectangular_patches(), 1u);
+    EXPECT_EQ(check_graph(m, g), 1u);
+    const Remesh_check c = expect_valid_open_remesh(name, m);
+    EXPECT_GT(c.faces, 0u);
+  }
+}
+
 // A shared mesh cut open by two holes, the rings of faces around two regular vertices.
 TEST(Remesh, ValidOnASharedMeshCutOpen)
 {
@@ -919,9 +947,9 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
 
-  // Into the same folder, a mesh without a domain (the belt of a cube: one patch, an annulus):
-  // the earlier run's domain, parametrization and remesh are gone, not left as if they were
-  // this run's.
+  // Into the same folder, the belt of a cube (an annulus between two boundary loops without
+  // singular vertices): the anchor of one loop cuts it open into one rectangle, whose outputs
+  // replace the earlier run's.
   Mesh grid;
   QD::make_twisted_cube(8, 0, grid);
   std::vector<std::size_t> top_and_bottom(2 * 8 * 8);
@@ -929,11 +957,14 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   QD::remove_quads(top_and_bottom, grid);
   const auto holed = dir / "belt.off";
   ASSERT_TRUE(CGAL::IO::write_polygon_mesh(holed.string(), grid));
-  const Tool_result no_domain = run_tool("simplify " + holed.string() + " -o " + out.string() + " --quiet");
-  ASSERT_EQ(no_domain.exit_code, 0) << no_domain.err;
-  EXPECT_NE(no_domain.out.find("no domain: "), std::string::npos) << no_domain.out;
-  for(const char* name : {"domain.json", "parametrization.csv", "remesh.obj"}) EXPECT_FALSE(std::filesystem::exists(out / name)) << name;
-  EXPECT_NE(slurp(out / "summary.json").find("\"remesh\": null"), std::string::npos);
+  const Tool_result belt = run_tool("simplify " + holed.string() + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(belt.exit_code, 0) << belt.err;
+  EXPECT_NE(belt.out.find("domain: 1 rectangles"), std::string::npos) << belt.out;
+  EXPECT_NE(slurp(out / "summary.json").find("\"rectangles\": 1,"), std::string::npos);
+  Mesh belt_remesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh((out / "remesh.obj").string(), belt_remesh));
+  EXPECT_TRUE(CGAL::is_quad_mesh(belt_remesh));
+  EXPECT_EQ(boundary_loops(belt_remesh), 2u);
   EXPECT_TRUE(t.err.empty()) << t.err; // --quiet
 
   // Without --quiet: the smoothing's progress on stderr (the first pass of each run at least),

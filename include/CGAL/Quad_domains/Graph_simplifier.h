@@ -113,6 +113,7 @@ public:
     stats_ = Simplification_statistics();
     stats_.energy_before = layout_.total_measure().energy(layout_.energy_model().k());
     stats_.drift_before = layout_.total_measure().drift;
+    bare_loops_at_start_ = layout_.bare_loop_count();
     remember();
 
     std::size_t resume_at = 0;
@@ -371,6 +372,10 @@ private:
         if(!(result_energy(c) < cycle_start_energy_ - energy_tolerance)) continue;
         if(c.deleted != none && !layout_.separatrix(c.deleted).alive) continue;
         Applied a = apply(c, open0, open1);
+        if(a.open[0] == halfedge_descriptor() && layout_.bare_loop_count() > bare_loops_at_start_) {
+          undo(a); // the cycle would leave a boundary loop without any node: its patch no disk
+          continue;
+        }
         if(seen_no_worse(layout_.total_energy())) {
           ++stats_.rejected_as_seen;
           undo(a);
@@ -481,6 +486,7 @@ private:
   std::unordered_map<std::uint64_t, double> seen_;
   std::chrono::steady_clock::time_point start_;
   double cycle_start_energy_ = 0;
+  std::size_t bare_loops_at_start_ = 0;
   std::size_t cycle_moves_ = 0;
 };
 

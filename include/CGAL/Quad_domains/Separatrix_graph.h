@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_domains/internal/Mesh_indices.h>
 #include <CGAL/Quad_domains/internal/Mesh_topology.h>
+#include <CGAL/Quad_domains/internal/trace_separatrices.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -28,8 +29,8 @@ namespace Quad_domains {
 enum class Node_kind {
   singular, ///< an irregular vertex of the mesh (Sec. 3.8)
   crossing, ///< a regular vertex where two separatrix passages cross
-  boundary, ///< a regular boundary vertex where a separatrix ends, or the anchor of a boundary loop without nodes
-  anchor    ///< a regular interior vertex where separatrices start and end: the node of a closed component without singular vertices (a torus), cut open along its two grid loops
+  boundary, ///< a regular boundary vertex where a separatrix ends
+  anchor    ///< a regular vertex made a node so that every patch can be a disk: on a closed component without singular vertices (a torus) the node whose separatrices go round its two grid loops; on a boundary loop without singular vertices its first vertex (of its first border halfedge in the mesh's order), where a separatrix ends
 };
 
 /// The graph of separatrices of a quad mesh.
@@ -393,6 +394,9 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
     }
   }
   node_of_vertex_.assign(index_.vertex_bound(), none);
+  std::vector<char> loop_anchor(index_.vertex_bound(), 0);
+  for(halfedge_descriptor h : internal::boundary_loop_anchors(*mesh_, index_, [&](vertex_descriptor v) { return irregular_[index_(v)] != 0; }))
+    loop_anchor[index_(source(h, *mesh_))] = 1;
   for(vertex_descriptor v : vertices(*mesh_)) {
     const std::size_t i = index_(v);
     Node_kind kind;
@@ -402,7 +406,7 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
     } else if(passages[i] == 2) {
       kind = Node_kind::crossing;
     } else if(is_end[i]) {
-      kind = is_border(v, *mesh_) ? Node_kind::boundary : Node_kind::anchor;
+      kind = is_border(v, *mesh_) && !loop_anchor[i] ? Node_kind::boundary : Node_kind::anchor;
     } else {
       continue;
     }

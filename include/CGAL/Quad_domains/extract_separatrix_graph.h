@@ -20,10 +20,12 @@ namespace Quad_domains {
 /// A port is an outgoing halfedge of a singular vertex (an interior vertex of valence != 4 or
 /// a boundary vertex of valence != 3). The separatrix of a port goes straight through regular
 /// vertices until it reaches a singular vertex or the boundary, where it ends. Boundary edges
-/// are separatrices too, split at every boundary node; a boundary loop without any node gets one
-/// at the first of its vertices. A closed connected component without singular vertices (a torus
-/// of regular vertices) gets an anchor node at its first vertex, whose separatrices go round
-/// the grid lines back to it (`Node_kind::anchor`).
+/// are separatrices too, split at every boundary node. A closed connected component without
+/// singular vertices (a torus of regular vertices) gets an anchor node at its first vertex,
+/// whose separatrices go round the grid lines back to it (`Node_kind::anchor`). So does a
+/// boundary loop without singular vertices where no separatrix ends, at the source of its first
+/// border halfedge: its separatrix runs straight into the mesh, so that the patch along the loop
+/// is cut open (the belt of a cube, or a torus cut along a loop, becomes one rectangle).
 ///
 /// \param mesh a quad mesh, checked with `check_quad_mesh()`
 /// \cgalNamedParamsBegin
@@ -94,6 +96,24 @@ Separatrix_graph<PolygonMesh> extract_separatrix_graph(const PolygonMesh& mesh,
     for(halfedge_descriptor h : CGAL::halfedges_around_source(v, mesh)) {
       if(used[index(h)] || is_border_edge(h, mesh)) continue;
       keep(internal::trace_chain(h, mesh, interior_stop, straight));
+    }
+  }
+
+  // A boundary loop without singular vertices and without any separatrix ending on it gets a
+  // node, its anchor, whose separatrix runs straight into the mesh: else the patch along the
+  // loop would be no disk (an annulus, as the belt of a cube).
+  std::vector<char> end(index.vertex_bound(), 0);
+  for(const auto& chain : chains) end[index(source(chain.front(), mesh))] = end[index(target(chain.back(), mesh))] = 1;
+  for(halfedge_descriptor loop : internal::boundary_loop_anchors(mesh, index, [&](typename GT::vertex_descriptor v) { return singular[index(v)] != 0; })) {
+    bool reached = false;
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(loop, mesh)) reached = reached || end[index(source(g, mesh))];
+    if(reached) continue;
+    const auto a = source(loop, mesh);
+    singular[index(a)] = 1;
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(a, mesh)) {
+      if(is_border_edge(h, mesh)) continue;
+      keep(internal::trace_chain(h, mesh, interior_stop, straight));
+      end[index(target(chains.back().back(), mesh))] = 1;
     }
   }
 

@@ -56,7 +56,7 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 /// deletes a separatrix, reconnects open ports along new staircase separatrices that obey R1-R4,
 /// and closes, lowering the energy `k * drift + extension`; the search is depth first with
 /// rollback, and configurations (pairings of ports) seen before with lower or equal energy are
-/// rejected. The singular nodes and their ports stay as they are, and so does the boundary. An
+/// rejected. The singular nodes and the anchors, and their ports, stay as they are, and so does the boundary. An
 /// interior separatrix that ends at a regular boundary vertex has one port: moves may end it
 /// anywhere else on the boundary, and may end a separatrix between two ports on the boundary at
 /// both ends instead; the boundary separatrices are split again at the boundary nodes of the
@@ -192,6 +192,9 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
   settings.progress = choose_parameter(get_parameter(np, internal_np::progress), settings.progress);
   const Separatrix_energy<PolygonMesh> energy(mesh, graph.indices(), k, np);
   internal::Separatrix_layout<PolygonMesh> layout(mesh, graph.indices(), energy);
+  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n)
+    if(graph.node(n).kind == Node_kind::anchor) layout.add_anchor(graph.node(n).vertex);
+  layout.watch_bare_loops();
   // The interior separatrices; crease ones stay as they are when frozen (Sec. 3.7). The
   // boundary ones are traced again at the end, between the boundary nodes of the result.
   Separatrix_measure boundary_before;

@@ -74,6 +74,40 @@ public:
     }
   }
 
+  /// Makes the regular vertex `v` a node with ports, as the singular vertices: an anchor of the
+  /// graph (`Node_kind::anchor`), which moves keep connected. Before any separatrix is added.
+  void add_anchor(vertex_descriptor v)
+  {
+    CGAL_precondition(alive_ == 0);
+    if(singular_[(*index_)(v)]) return;
+    singular_[(*index_)(v)] = 1;
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(v, *mesh_)) hash_ ^= port_hash(h);
+  }
+
+  /// Watches the boundary loops without singular vertices (nor anchors), from now on: each
+  /// needs a separatrix ending on it, else its patch is no disk. Before any separatrix is added.
+  void watch_bare_loops()
+  {
+    CGAL_precondition(alive_ == 0);
+    loop_of_.assign(index_->vertex_bound(), none);
+    loop_ends_.clear();
+    std::vector<char> seen(index_->halfedge_bound(), 0);
+    for(halfedge_descriptor h : halfedges(*mesh_)) {
+      if(seen[(*index_)(h)] || !is_border(h, *mesh_)) continue;
+      bool bare = true;
+      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, *mesh_)) {
+        seen[(*index_)(g)] = 1;
+        bare = bare && !is_singular(source(g, *mesh_));
+      }
+      if(!bare) continue;
+      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, *mesh_)) loop_of_[(*index_)(source(g, *mesh_))] = Id(loop_ends_.size());
+      loop_ends_.push_back(0);
+    }
+    bare_loops_ = loop_ends_.size();
+  }
+  /// Watched loops where no live separatrix ends.
+  std::size_t bare_loop_count() const { return bare_loops_; }
+
   const PolygonMesh& mesh() const { return *mesh_; }
   const Mesh_indices<PolygonMesh>& indices() const { return *index_; }
   const Separatrix_energy<PolygonMesh>& energy_model() const { return *energy_; }
@@ -149,6 +183,7 @@ public:
     set_port(first_port(s), none);
     set_port(last_port(s), none);
     free_ends_ -= free_ends(s);
+    count_loop_ends(s, -1);
     toggle_hash(s);
   }
 
@@ -172,6 +207,7 @@ public:
     set_port(first_port(s), s);
     set_port(last_port(s), s);
     free_ends_ += free_ends(s);
+    count_loop_ends(s, +1);
     toggle_hash(s);
   }
 
@@ -221,6 +257,16 @@ private:
   };
 
   void set_port(halfedge_descriptor h, Id s) { port_owner_[(*index_)(h)] = s; }
+  void count_loop_ends(Id s, int change)
+  {
+    if(loop_of_.empty()) return;
+    for(halfedge_descriptor h : {first_port(s), last_port(s)}) {
+      const Id loop = loop_of_[(*index_)(source(h, *mesh_))];
+      if(loop == none) continue;
+      if(change > 0 && loop_ends_[loop]++ == 0) --bare_loops_;
+      if(change < 0 && --loop_ends_[loop] == 0) ++bare_loops_;
+    }
+  }
   std::size_t free_ends(Id s) const { return (is_free_end(first_port(s)) ? 1 : 0) + (is_free_end(last_port(s)) ? 1 : 0); }
 
   // The terms of a separatrix in the hash: its pair in, its two ports no longer open (or back).
@@ -238,6 +284,9 @@ private:
   double total_energy_ = 0;
   std::size_t alive_ = 0, crossings_ = 0, free_ends_ = 0;
   bool has_border_ = false;
+  std::vector<Id> loop_of_;            // per vertex, its watched boundary loop or none
+  std::vector<std::size_t> loop_ends_; // per watched loop, the live separatrix ends on it
+  std::size_t bare_loops_ = 0;
   std::uint64_t hash_ = 0;
 };
 

@@ -34,6 +34,26 @@ trace_chain(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, co
   return chain;
 }
 
+// The first border halfedge, in the mesh's order, of each boundary loop without singular
+// vertices: its source is the loop's anchor (see extract_separatrix_graph()).
+template <class PolygonMesh, class IsSingular>
+std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>
+boundary_loop_anchors(const PolygonMesh& mesh, const Mesh_indices<PolygonMesh>& index, const IsSingular& singular)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> anchors;
+  std::vector<char> seen(index.halfedge_bound(), 0);
+  for(auto h : halfedges(mesh)) {
+    if(seen[index(h)] || !is_border(h, mesh)) continue;
+    bool plain = true;
+    for(auto g : CGAL::halfedges_around_face(h, mesh)) {
+      seen[index(g)] = 1;
+      plain = plain && !singular(source(g, mesh));
+    }
+    if(plain) anchors.push_back(h);
+  }
+  return anchors;
+}
+
 // Appends to `chains` (the interior separatrices) the boundary separatrices: the runs of
 // boundary edges between boundary nodes, which are the boundary vertices marked in `singular`
 // and those where a chain ends. A boundary loop without any node gets one at its first vertex.
