@@ -733,6 +733,14 @@ TEST(Read_mesh, ply_headers_and_binary_counts_that_crash_or_exhaust_the_reader)
                         f + ": the file ends inside face 0 of the 2 its header declares (a list of 2000000000 values)")) << dump(r);
   EXPECT_EQ(num_vertices(m), 0u);
 
+  // Found by fuzzing again: a binary header whose end_header line is the file's last, without a
+  // newline, so that the records would start past the end of the file.
+  f = write_file("header_only.ply", "ply\nformat binary_little_endian 1.0\nelement face 15\n"
+                                    "property list uchar int vertex_indices\nend_header v1 0 0pl ");
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ": the file ends inside face 0 of the 15 its header declares")) << dump(r);
+  EXPECT_EQ(num_vertices(m), 0u);
+
   const std::string clean = binary_ply(p, Polygons{{0, 1, 4, 3}, {1, 2, 5, 4}});
   f = write_file("cut_binary.ply", clean.substr(0, clean.size() - 3));
   r = qd::read_quad_mesh(f, m);

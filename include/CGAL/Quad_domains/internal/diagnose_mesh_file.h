@@ -569,7 +569,7 @@ void diagnose_binary_ply_records(const std::string& fname, const std::string& te
                                  const std::vector<Element>& elements, Input_report& report)
 {
   const bool big_endian = text.find("binary_big_endian") < begin;
-  std::size_t at = begin;
+  std::size_t at = (std::min)(begin, text.size()); // past the end when the file ends on its end_header line
   std::size_t vertex_count = 0;
   for(const Element& e : elements)
     if(e.name == "vertex") vertex_count = static_cast<std::size_t>(e.count);
