@@ -6,6 +6,7 @@
 
 #include <CGAL/Quad_domains/Separatrix_energy.h>
 #include <CGAL/Quad_domains/internal/Mesh_indices.h>
+#include <CGAL/Quad_domains/internal/trace_separatrices.h>
 
 #include <CGAL/assertions.h>
 
@@ -91,15 +92,7 @@ public:
     CGAL_precondition(alive_ == 0);
     loop_of_.assign(index_->vertex_bound(), none);
     loop_ends_.clear();
-    std::vector<char> seen(index_->halfedge_bound(), 0);
-    for(halfedge_descriptor h : halfedges(*mesh_)) {
-      if(seen[(*index_)(h)] || !is_border(h, *mesh_)) continue;
-      bool bare = true;
-      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, *mesh_)) {
-        seen[(*index_)(g)] = 1;
-        bare = bare && !is_singular(source(g, *mesh_));
-      }
-      if(!bare) continue;
+    for(halfedge_descriptor h : boundary_loop_anchors(*mesh_, *index_, [&](vertex_descriptor v) { return is_singular(v); })) {
       for(halfedge_descriptor g : CGAL::halfedges_around_face(h, *mesh_)) loop_of_[(*index_)(source(g, *mesh_))] = Id(loop_ends_.size());
       loop_ends_.push_back(0);
     }
