@@ -831,9 +831,10 @@ TEST(Read_mesh, malformed_records_are_named)
   r = qd::read_quad_mesh(f, m);
   EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":7: face 0 starts with '-1', which is not a vertex count"));
 
-  f = write_file("polyline.obj", obj_text(grid()) + "l 1 2\n");
+  // 'l' (a polyline) is ignored with a warning now (issue 16); a keyword OBJ does not have is not.
+  f = write_file("unknown_statement.obj", obj_text(grid()) + "xyz 1 2\n");
   r = qd::read_quad_mesh(f, m);
-  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":10: unsupported OBJ statement 'l'"));
+  EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":10: unsupported OBJ statement 'xyz'"));
   f = write_file("two_coordinates.obj", "v 0 0 0\nv 1 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   r = qd::read_quad_mesh(f, m);
   EXPECT_TRUE(has_issue(r, Kind::unreadable_file, true, f + ":2: vertex 1 has 2 coordinates, expected 3"));
@@ -973,9 +974,287 @@ TEST(Read_mesh, obj_with_texture_and_normal_indices)
     "vt 0 0\nvn 0 0 1\nusemtl none\ns off\n"
     "f 1/1/1 2/1/1 5/1/1 4/1/1\nf 2//1 3//1 6//1 5//1\n";
   Mesh m;
-  const qd::Input_report r = qd::read_quad_mesh(write_file("slashes.obj", text), m);
+  const std::string f = write_file("slashes.obj", text);
+  const qd::Input_report r = qd::read_quad_mesh(f, m);
+  // Read, with the one warning naming what was left out (issue 16).
+  expect_only(r, Kind::ignored_file_content, false, qd::Input_issue::no_element,
+              f + ": ignored: 1 'mtllib', 1 'o', 1 'vt', 1 'vn', 1 'usemtl', 1 's'");
+  expect_grid(m);
+}
+
+// ---------------------------------------------------------------------------
+// read_quad_mesh: what common tools write and read (issue 16)
+
+// The one issue is the warning naming what was ignored, and the grid is read as written.
+void expect_grid_and_one_ignored_warning(const std::string& file, const std::string& text, const std::string& ignored)
+{
+  Mesh m;
+  const std::string f = write_file(file, text);
+  const qd::Input_report r = qd::read_quad_mesh(f, m);
+  expect_only(r, Kind::ignored_file_content, false, qd::Input_issue::no_element, f + ": ignored: " + ignored);
+  expect_grid(m);
+  // The faces as written too: a reader splitting at the wrong characters would change them.
+  ASSERT_EQ(num_faces(m), 2u);
+  const Polygons expected = {{0, 1, 4, 3}, {1, 2, 5, 4}};
+  for(std::size_t face = 0; face < 2; ++face) {
+    std::vector<std::size_t> corners;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(Mesh::Face_index(face)), m))
+      corners.push_back(static_cast<std::size_t>(v));
+    std::rotate(corners.begin(), std::find(corners.begin(), corners.end(), expected[face][0]), corners.end());
+    EXPECT_EQ(corners, expected[face]) << "face " << face;
+  }
+}
+
+std::string with_crlf(const std::string& text)
+{
+  std::string crlf;
+  for(char c : text) crlf += (c == '\n') ? std::string("\r\n") : std::string(1, c);
+  return crlf;
+}
+
+TEST(Read_mesh, obj_ending_in_a_nul_byte_line_reads_with_one_warning)
+{
+  // As in a public OBJ that MeshLab and Blender open: a last line holding one NUL byte.
+  const std::string text = obj_text(grid());
+  expect_grid_and_one_ignored_warning("nul_line.obj", text + std::string(1, '\0'), "1 trailing NUL byte");
+  expect_grid_and_one_ignored_warning("nul_line_newline.obj", text + std::string("\0\n", 2), "1 trailing NUL byte");
+  expect_grid_and_one_ignored_warning("nuls.obj", text + std::string("\0\0\n\0", 4), "3 trailing NUL bytes");
+  // On the last record's own line.
+  expect_grid_and_one_ignored_warning("nuls_on_last_line.obj", text.substr(0, text.size() - 1) + std::string("\0\0", 2),
+                                      "2 trailing NUL bytes");
+}
+
+TEST(Read_mesh, obj_trailing_blank_lines_read_with_one_warning)
+{
+  const std::string text = obj_text(grid());
+  expect_grid_and_one_ignored_warning("blank_lines.obj", text + "\n \n\n", "3 trailing blank lines");
+  expect_grid_and_one_ignored_warning("blank_line.obj", text + "\n", "1 trailing blank line");
+  // Blank lines before a last comment (as in files that end "# End of File") are not trailing.
+  Mesh m;
+  const qd::Input_report r = qd::read_quad_mesh(write_file("blank_then_comment.obj", text + "\n\n# End of File\n"), m);
   EXPECT_TRUE(r.issues.empty()) << dump(r);
   expect_grid(m);
+}
+
+TEST(Read_mesh, obj_crlf_line_ends_read_with_one_warning)
+{
+  const std::string text = obj_text(grid()); // a comment, 6 vertices, 2 faces: 9 lines
+  ASSERT_EQ(std::count(text.begin(), text.end(), '\n'), 9);
+  expect_grid_and_one_ignored_warning("crlf.obj", with_crlf(text), "9 carriage returns (CRLF line ends)");
+}
+
+TEST(Read_mesh, obj_tabs_as_separators_read_with_one_warning)
+{
+  // CGAL's reader skips from one face index to the next space: without the cleaning, a face
+  // separated by tabs would keep its first vertex only.
+  std::string text = obj_text(grid());
+  std::replace(text.begin(), text.end(), ' ', '\t');
+  text.replace(text.find("f\t1\t2"), std::strlen("f\t1\t2"), "f\t1/1\t2/1"); // with texture indices too
+  const std::size_t tabs = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\t'));
+  expect_grid_and_one_ignored_warning("tabs.obj", text, std::to_string(tabs) + " tabs (read as spaces)");
+}
+
+TEST(Read_mesh, each_ignored_obj_statement_reads_with_one_warning)
+{
+  const std::vector<std::string> statements = {
+    "o grid", "g group", "s 1", "usemtl red", "mtllib a.mtl", "vt 0.5 0.5 0", "vn 0 0 1", "vp 0.5", "l 1 2 5",
+    "cstype bspline", "deg 3", "bmat u 1 0", "step 1", "curv 0 1 1 2", "curv2 1 2", "surf 0 1 0 1 1 2 4 5",
+    "parm u 0 1", "trim 0 1 1", "hole 0 1 1", "scrv 0 1 1", "sp 1", "end", "con 1 0 1 1 2 0 1 1", "mg 1 0.5",
+    "bevel off", "c_interp on", "d_interp on", "lod 10", "maplib a.map", "usemap map", "shadow_obj s.obj",
+    "trace_obj t.obj", "ctech cparm 1", "stech cparm 1 1", "p 1"};
+  const std::string text = obj_text(grid());
+  const std::size_t faces_begin = text.find("f ");
+  for(const std::string& statement : statements) {
+    const std::string keyword = statement.substr(0, statement.find(' '));
+    SCOPED_TRACE(keyword);
+    // Among the records, where it could disturb them.
+    const std::string with = text.substr(0, faces_begin) + statement + "\n" + text.substr(faces_begin);
+    expect_grid_and_one_ignored_warning("statement_" + keyword + ".obj", with, "1 '" + keyword + "'");
+  }
+}
+
+TEST(Read_mesh, obj_mixing_what_is_ignored_reads_with_one_warning)
+{
+  const std::string text =
+    "mtllib grid.mtl\no grid\n"
+    "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\n"
+    "vt 0 0\nvt 1 0 0\nvt 1 1\nvn 0 0 1\nusemtl red\ns off\nl 1 2 3\n"
+    "f\t1/1/1 2/2/1 5/3/1 4/1/1\nusemtl blue\nf 2//1 3//1 6//1 5//1\n\n";
+  expect_grid_and_one_ignored_warning("mixed.obj", with_crlf(text) + std::string("\0", 1),
+                                      "1 'mtllib', 1 'o', 3 'vt', 1 'vn', 2 'usemtl', 1 's', 1 'l', 1 trailing NUL byte, "
+                                      "1 trailing blank line, 19 carriage returns (CRLF line ends), 1 tab (read as a space)");
+}
+
+TEST(Read_mesh, structural_errors_stay_errors_next_to_ignored_content)
+{
+  // CRLF, tabs and a NUL line, so that line numbers must survive the cleaning.
+  const std::string head = "vt 0 0 0\r\nv 0 0 0\r\nv 1 0 0\r\nusemtl a\r\nl 1 2\r\n";
+  const std::string tail = std::string("\r\n\0", 3);
+  Mesh m = grid_mesh();
+  std::string f = write_file("ignored_and_missing.obj", head + "v 1 1 0\r\nv 0 1 0\r\nf\t1 2 3 9\r\n" + tail);
+  qd::Input_report r = qd::read_quad_mesh(f, m);
+  ASSERT_NE(r.first_error(), nullptr) << dump(r);
+  EXPECT_EQ(r.first_error()->message,
+            f + ":8: face 0 references vertex 8 (written 9 in the file), but there are only 4 vertices");
+  EXPECT_EQ(num_vertices(m), 0u);
+  // An index one past the last vertex, which CGAL's reader lets through.
+  f = write_file("ignored_and_one_past.obj", head + "v 1 1 0\r\nv 0 1 0\r\nf 1 2 3 5\r\n" + tail);
+  r = qd::read_quad_mesh(f, m);
+  EXPECT_TRUE(has_issue(r, Kind::missing_vertex, true, f + ":8: face 0 references vertex 4 (written 5 in the file)"));
+  EXPECT_EQ(num_vertices(m), 0u);
+  f = write_file("ignored_and_two_coordinates.obj", head + "v 1 1\r\nv 0 1 0\r\nf 1 2 3 4\r\n" + tail);
+  r = qd::read_quad_mesh(f, m);
+  ASSERT_NE(r.first_error(), nullptr) << dump(r);
+  EXPECT_EQ(r.first_error()->message, f + ":6: vertex 2 has 2 coordinates, expected 3");
+  EXPECT_EQ(num_vertices(m), 0u);
+  // A NUL byte between records is no trailing junk.
+  std::string nul_line = obj_text(grid());
+  nul_line.insert(nul_line.find("f "), std::string("\0\n", 2));
+  f = write_file("nul_between_records.obj", nul_line);
+  r = qd::read_quad_mesh(f, m);
+  ASSERT_NE(r.first_error(), nullptr) << dump(r);
+  EXPECT_EQ(r.first_error()->message, f + ":8: unsupported OBJ statement '\\0'");
+}
+
+TEST(Read_mesh, off_and_ascii_ply_ending_in_nul_bytes_read_with_one_warning)
+{
+  for(const Format& format : formats) {
+    if(std::string(format.extension) == "obj") continue;
+    SCOPED_TRACE(format.extension);
+    const std::string text = format.text(grid());
+    expect_grid_and_one_ignored_warning(std::string("nuls.") + format.extension, text + std::string("\0\n\0", 3),
+                                        "2 trailing NUL bytes");
+    // Blank lines, CRLF and tabs CGAL reads in these formats without help, and its OFF writer
+    // ends a file on a blank line: not worth a warning.
+    std::string tabs = with_crlf(text) + "\r\n\n";
+    std::replace(tabs.begin(), tabs.end(), ' ', '\t');
+    Mesh m;
+    const qd::Input_report r = qd::read_quad_mesh(write_file(std::string("crlf_tabs.") + format.extension, tabs), m);
+    EXPECT_TRUE(r.issues.empty()) << dump(r);
+    expect_grid(m);
+  }
+}
+
+// Whether a message holds a byte below 0x20 or DEL, printed raw.
+bool has_raw_control_character(const qd::Input_report& r)
+{
+  for(const qd::Input_issue& i : r.issues)
+    for(char c : i.message)
+      if(static_cast<unsigned char>(c) < 0x20 || c == '\x7f') return true;
+  return false;
+}
+
+TEST(Read_mesh, messages_show_control_characters_escaped)
+{
+  struct Case
+  {
+    std::string file, text, message; // message: after "FILE" (and the line)
+  };
+  std::string off = off_text(grid());
+  off.replace(off.rfind("4\n"), 2, std::string("4\x01\n"));
+  std::string ply = ply_text(grid());
+  ply.replace(ply.find("element vertex 6"), std::strlen("element vertex 6"), "element vertex 6\x07");
+  std::string binary = binary_ply({{{0, 0, 0}}}, Polygons{});
+  binary.replace(binary.find("property float x"), std::strlen("property float x"), "property fl\x7f" "oat\x1b x");
+  const std::vector<Case> cases = {
+    {"escape.obj", obj_text(grid()) + "\x1b[31m red\n", ":10: unsupported OBJ statement '\\x1b[31m'"},
+    {"escape_header.off", "\x1b" + off_text(grid()), ":1: not an OFF file: expected an OFF header, found '\\x1bOFF'"},
+    {"escape_index.off", off, ":10: face 1 has a vertex index '4\\x01' that is not an integer"},
+    {"escape_count.ply", ply, ":3: bad element count '6\\x07'"},
+    {"escape_type.ply", binary, ": the property 'x' of 'vertex' has the unknown type 'fl\\x7foat\\x1b'"}};
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    Mesh m;
+    const std::string f = write_file(c.file, c.text);
+    const qd::Input_report r = qd::read_quad_mesh(f, m);
+    ASSERT_NE(r.first_error(), nullptr) << dump(r);
+    EXPECT_EQ(r.first_error()->message, f + c.message);
+    EXPECT_FALSE(has_raw_control_character(r)) << dump(r);
+  }
+}
+
+// Faces of the sizes asked for, each on vertices of its own (no topological error to come first).
+Text_soup polygons_of_sizes(const std::vector<std::size_t>& sizes)
+{
+  Text_soup s;
+  for(std::size_t n : sizes) {
+    std::vector<long long> face;
+    const std::size_t first = s.vertices.size();
+    for(std::size_t k = 0; k < n; ++k) {
+      const double a = 6.283185307179586 * double(k) / double(n);
+      s.vertices.push_back(std::to_string(std::cos(a) + 3.0 * double(first)) + " " + std::to_string(std::sin(a)) + " 0");
+      face.push_back(static_cast<long long>(first + k));
+    }
+    s.faces.push_back(face);
+  }
+  return s;
+}
+
+TEST(Read_mesh, triangle_and_mixed_meshes_are_told_what_they_are)
+{
+  const std::string needed = "; the input must be a quad mesh, e.g. from a field-aligned quad remesher";
+  // Each quad of the grid cut along a diagonal.
+  const Text_soup triangles{grid_vertices, {{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}}};
+  std::vector<std::size_t> sizes(30, 3); // past the 20 listed issues: the counts stay exact
+  sizes.insert(sizes.begin() + 1, {4, 5, 4, 4, 6});
+  const Text_soup pentagon = polygons_of_sizes({5});
+  const std::vector<std::pair<Text_soup, std::string> > cases = {
+    {triangles, "a triangle mesh: 4 triangles, no quads (face 0 has 3 vertices, expected 4)"},
+    {bad_cases()[0].soup, "a mixed mesh: 1 triangle, 1 quad (face 1 has 3 vertices, expected 4)"},
+    {polygons_of_sizes(sizes), "a mixed mesh: 30 triangles, 3 quads, 2 polygons of more sides "
+                               "(face 0 has 3 vertices, expected 4)"},
+    {polygons_of_sizes({4, 4, 5}), "a mixed mesh: 2 quads, 1 polygon of more sides (face 2 has 5 vertices, expected 4)"},
+    {pentagon, "a polygon mesh: 1 polygon of more sides, no quads (face 0 has 5 vertices, expected 4)"}};
+  std::size_t n = 0;
+  for(const auto& c : cases) {
+    for(const Format& format : formats) {
+      SCOPED_TRACE(c.second + " in " + format.extension);
+      Mesh m;
+      const std::string f = write_file("kinds_" + std::to_string(n) + "." + format.extension, format.text(c.first));
+      const qd::Input_report r = qd::read_quad_mesh(f, m);
+      ASSERT_NE(r.first_error(), nullptr) << dump(r);
+      EXPECT_EQ(r.first_error()->kind, Kind::non_quad_face);
+      EXPECT_EQ(r.first_error()->message, f + ": " + c.second + needed);
+      EXPECT_EQ(num_faces(m), 0u);
+    }
+    ++n;
+  }
+}
+
+TEST(Read_mesh, shared_triangle_meshes_are_told_what_they_are)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  // F as listed in data/SOURCES.md.
+  const std::map<std::string, std::size_t> faces = {
+    {"fandisk_tri.off", 12946}, {"kitten_tri.obj", 18550}, {"spot_tri.obj", 5856}};
+  for(const auto& entry : faces) {
+    SCOPED_TRACE(entry.first);
+    const std::string f = (std::filesystem::path(dir).parent_path() / "tri" / entry.first).string();
+    Mesh m;
+    const qd::Input_report r = qd::read_quad_mesh(f, m);
+    ASSERT_NE(r.first_error(), nullptr) << dump(r);
+    EXPECT_EQ(r.first_error()->message, f + ": a triangle mesh: " + std::to_string(entry.second) +
+                                          " triangles, no quads (face 0 has 3 vertices, expected 4); the input must be "
+                                          "a quad mesh, e.g. from a field-aligned quad remesher");
+  }
+}
+
+TEST(Read_mesh, shared_obj_files_name_what_they_ignore)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  // Counted with grep.
+  const std::map<std::string, std::string> ignored = {
+    {"holes3_quad.obj", "933 'vn'"}, {"joint_quad.obj", "1 'mtllib', 37 'usemtl'"}, {"bunny_quad.obj", ""}};
+  for(const auto& entry : ignored) {
+    SCOPED_TRACE(entry.first);
+    const std::string f = (std::filesystem::path(dir) / entry.first).string();
+    Mesh m;
+    const qd::Input_report r = qd::read_quad_mesh(f, m);
+    if(entry.second.empty())
+      EXPECT_TRUE(r.issues.empty()) << dump(r);
+    else
+      expect_only(r, Kind::ignored_file_content, false, qd::Input_issue::no_element, f + ": ignored: " + entry.second);
+  }
 }
 
 TEST(Read_mesh, several_components_read_fine)
@@ -1055,8 +1334,9 @@ TEST(Read_mesh, every_shared_quad_mesh_reads_without_error)
     Mesh m;
     const qd::Input_report r = qd::read_quad_mesh(entry.path().string(), m);
     EXPECT_FALSE(r.has_errors()) << dump(r);
-    // SOURCES.md: no degenerate faces, duplicate positions or unused vertices.
-    EXPECT_EQ(r.warning_count(), 0u) << dump(r);
+    // SOURCES.md: no degenerate faces, duplicate positions or unused vertices (the 'vn', 'mtllib'
+    // and 'usemtl' lines of some files are one more warning).
+    EXPECT_EQ(r.warning_count() - (r.has(Kind::ignored_file_content) ? 1 : 0), 0u) << dump(r);
     const auto e = expected.find(name);
     if(e != expected.end()) {
       EXPECT_EQ(num_vertices(m), e->second.first);
@@ -1108,6 +1388,28 @@ TEST(Tool, stats_exits_2_on_unreadable_files)
   Text_soup s = grid();
   s.vertices[3] = "nan 1 0";
   expect_tool_error(write_file("tool_nan_line.off", off_text(s)), ":6: vertex 3 has a non-finite coordinate 'nan'");
+}
+
+TEST(Tool, stats_exits_0_on_an_obj_ending_in_a_nul_byte_with_one_warning)
+{
+  ASSERT_TRUE(std::filesystem::exists(QUAD_DOMAINS_TOOL)) << "tool not built: " << QUAD_DOMAINS_TOOL;
+  const std::string f = write_file("tool_nul_line.obj", obj_text(grid()) + std::string(1, '\0'));
+  const quad_domains_test::Tool_result t = quad_domains_test::run_tool("stats " + quote(f));
+  EXPECT_EQ(t.exit_code, 0) << "stderr: " << t.err;
+  EXPECT_EQ(t.err, "quad_domains: warning: " + f + ": ignored: 1 trailing NUL byte\n");
+  EXPECT_NE(t.out.find("faces"), std::string::npos) << t.out;
+}
+
+TEST(Tool, stats_exits_2_on_a_triangle_mesh_with_one_line_saying_so)
+{
+  ASSERT_TRUE(std::filesystem::exists(QUAD_DOMAINS_TOOL)) << "tool not built: " << QUAD_DOMAINS_TOOL;
+  const Text_soup triangles{grid_vertices, {{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}}};
+  const std::string f = write_file("tool_triangles.off", off_text(triangles));
+  expect_tool_error(f, f + ": a triangle mesh: 4 triangles, no quads (face 0 has 3 vertices, expected 4); the input "
+                           "must be a quad mesh, e.g. from a field-aligned quad remesher");
+  // A control character in the file stays escaped on the terminal.
+  const std::string escape = write_file("tool_escape.obj", obj_text(grid()) + "\x1b[2J\n");
+  expect_tool_error(escape, escape + ":10: unsupported OBJ statement '\\x1b[2J'");
 }
 
 // A failed run leaves the output folder as it was: not made when missing, its files untouched.

@@ -52,6 +52,7 @@ enum class Input_issue_kind
   zero_length_edge,
   zero_area_face,
   duplicate_position,       // two vertices at one position
+  ignored_file_content,     // what a reader skipped (OBJ statements without geometry, trailing NUL bytes, ...)
   isolated_vertex           // a vertex no face uses (keep it last: Input_report counts kinds up to it)
 };
 
@@ -73,6 +74,7 @@ inline const char* to_string(Input_issue_kind k)
   case Input_issue_kind::zero_length_edge:         return "zero_length_edge";
   case Input_issue_kind::zero_area_face:           return "zero_area_face";
   case Input_issue_kind::duplicate_position:       return "duplicate_position";
+  case Input_issue_kind::ignored_file_content:     return "ignored_file_content";
   case Input_issue_kind::isolated_vertex:          return "isolated_vertex";
   }
   return "unknown_issue";
@@ -82,7 +84,7 @@ inline const char* to_string(Input_issue_kind k)
 struct Input_issue
 {
   /// `element` of issues that name no single element (a file that cannot be
-  /// opened, "the mesh has no faces", the "... and N more" summary lines).
+  /// opened, "the mesh has no faces", what a reader ignored, the "... and N more" summary lines).
   static constexpr std::size_t no_element = static_cast<std::size_t>(-1);
 
   Input_issue_kind kind; ///< what is wrong
@@ -291,7 +293,8 @@ private:
   std::vector<std::size_t> m_parent;
 };
 
-inline Input_report check_flat_soup(const Flat_soup& soup)
+// Adds the issues of `soup` to `report` (which may hold what reading the file found).
+inline Input_report check_flat_soup(const Flat_soup& soup, Input_report report = Input_report())
 {
   typedef Input_issue_kind Kind;
   const std::size_t npos = static_cast<std::size_t>(-1);
@@ -299,7 +302,6 @@ inline Input_report check_flat_soup(const Flat_soup& soup)
   const std::size_t nf = soup.number_of_faces();
   const std::vector<std::size_t>& corners = soup.corners;
   const std::vector<std::size_t>& offsets = soup.offsets;
-  Input_report report;
 
   if(nf == 0)
     report.add_error(Kind::empty_mesh, Input_issue::no_element, "the mesh has no faces");
@@ -643,15 +645,10 @@ private:
   std::vector<std::size_t> m_number;
 };
 
-} // namespace internal
-
-/// Checks a polygon soup: `points` is a range of points with `x()`, `y()`,
-/// `z()` (any CGAL `Point_3`), `polygons` a range of ranges of indices into it.
-/// Faces and vertices are named by their 0-based position in these ranges.
 template <class PointRange, class PolygonRange>
-Input_report check_quad_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+Flat_soup flat_soup(const PointRange& points, const PolygonRange& polygons)
 {
-  internal::Flat_soup soup;
+  Flat_soup soup;
   soup.points.reserve(static_cast<std::size_t>(std::distance(std::begin(points), std::end(points))));
   soup.offsets.reserve(static_cast<std::size_t>(std::distance(std::begin(polygons), std::end(polygons))) + 1);
   for(const auto& p : points)
@@ -660,7 +657,18 @@ Input_report check_quad_polygon_soup(const PointRange& points, const PolygonRang
     for(const auto& v : polygon) soup.corners.push_back(static_cast<std::size_t>(v));
     soup.offsets.push_back(soup.corners.size());
   }
-  return internal::check_flat_soup(soup);
+  return soup;
+}
+
+} // namespace internal
+
+/// Checks a polygon soup: `points` is a range of points with `x()`, `y()`,
+/// `z()` (any CGAL `Point_3`), `polygons` a range of ranges of indices into it.
+/// Faces and vertices are named by their 0-based position in these ranges.
+template <class PointRange, class PolygonRange>
+Input_report check_quad_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+{
+  return internal::check_flat_soup(internal::flat_soup(points, polygons));
 }
 
 /// Checks a polygon mesh with the same checks as `check_quad_polygon_soup()`:

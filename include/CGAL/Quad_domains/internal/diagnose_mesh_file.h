@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -165,13 +166,36 @@ inline bool parse_integer(std::string_view token, long long& value)
   return true;
 }
 
+// File content as a message may show it: control characters escaped ('\0', '\t', '\x1b'),
+// since printed raw they are invisible or drive the terminal.
+inline std::string escaped(std::string_view s)
+{
+  static const char hex[] = "0123456789abcdef";
+  std::string e;
+  for(char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if(u >= 0x20 && u != 0x7f) { e += c; continue; }
+    switch(c) {
+    case '\0': e += "\\0"; break;
+    case '\t': e += "\\t"; break;
+    case '\r': e += "\\r"; break;
+    case '\n': e += "\\n"; break;
+    default: e += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    }
+  }
+  return e;
+}
+
 inline std::string quoted(std::string_view s)
 {
   // Long garbage (a binary file read as text) is cut short.
-  std::string q(s.substr(0, 40));
+  std::string q = escaped(s.substr(0, 40));
   if(s.size() > 40) q += "...";
   return "'" + q + "'";
 }
+
+// Preferred over std::quoted, which argument-dependent lookup finds for a std::string.
+inline std::string quoted(const std::string& s) { return quoted(std::string_view(s)); }
 
 inline std::string at_line(const std::string& fname, std::size_t line)
 {
@@ -466,17 +490,110 @@ inline void diagnose_off(const std::string& fname, const std::string& text, cons
 // ----------------------------------------------------------------------------
 // OBJ
 
-// The statements CGAL 5.5.1 skips without failing.
-inline bool is_skipped_obj_statement(std::string_view s)
+// What a reader skipped that holds no geometry we use, for the one warning naming it.
+struct Ignored_content
+{
+  std::vector<std::pair<std::string, std::size_t> > statements; // OBJ keywords, in order of first use
+  std::size_t trailing_nul_bytes = 0;
+  std::size_t trailing_blank_lines = 0;
+  std::size_t carriage_returns = 0; // of CRLF line ends
+  std::size_t tabs = 0;
+
+  void add_statement(std::string_view keyword)
+  {
+    for(auto& s : statements)
+      if(s.first == keyword) { ++s.second; return; }
+    statements.emplace_back(std::string(keyword), 1);
+  }
+
+  bool empty() const
+  {
+    return statements.empty() && trailing_nul_bytes == 0 && trailing_blank_lines == 0 && carriage_returns == 0 &&
+           tabs == 0;
+  }
+
+  // "3 'vt', 1 'usemtl', 2 trailing NUL bytes"
+  std::string summary() const
+  {
+    std::string list;
+    auto add = [&](std::size_t n, const std::string& one, const std::string& many) {
+      if(n == 0) return;
+      list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    for(const auto& s : statements) add(s.second, quoted(s.first), quoted(s.first));
+    add(trailing_nul_bytes, "trailing NUL byte", "trailing NUL bytes");
+    add(trailing_blank_lines, "trailing blank line", "trailing blank lines");
+    add(carriage_returns, "carriage return (a CRLF line end)", "carriage returns (CRLF line ends)");
+    add(tabs, "tab (read as a space)", "tabs (read as spaces)");
+    return list;
+  }
+};
+
+// Cuts the run of whitespace and NUL bytes that ends a text file down to one line break,
+// counting the NUL bytes and (when asked) the blank lines in it: editors and exporters leave
+// them, MeshLab and Blender read past them, CGAL's OBJ reader fails on a line holding a NUL.
+inline void cut_trailing_junk(std::string& text, bool count_blank_lines, Ignored_content& ignored)
+{
+  std::size_t end = text.size();
+  while(end > 0 && (is_space(text[end - 1]) || text[end - 1] == '\0')) --end;
+  if(end == text.size()) return;
+  const std::string_view junk = std::string_view(text).substr(end);
+  ignored.trailing_nul_bytes += static_cast<std::size_t>(std::count(junk.begin(), junk.end(), '\0'));
+  // Lines after the one the last record ends: blank unless they hold a NUL.
+  const std::size_t first_break = junk.find('\n');
+  for(std::size_t b = first_break; count_blank_lines && b != std::string_view::npos && b + 1 < junk.size();) {
+    const std::size_t e = junk.find('\n', b + 1);
+    const std::string_view line = junk.substr(b + 1, (e == std::string_view::npos ? junk.size() : e) - b - 1);
+    if(line.find('\0') == std::string_view::npos) ++ignored.trailing_blank_lines;
+    b = e;
+  }
+  text.resize(end);
+  if(end > 0) text += '\n';
+}
+
+// The OBJ statements without geometry we use: faces and vertices only are read. CGAL 5.5.1's
+// reader skips the other keywords too, but fails on 'l' and 'maplib'.
+inline bool is_ignored_obj_statement(std::string_view s)
 {
   static const char* const known[] = {
-    "v", "vt", "vn", "f", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech", "d_interp",
-    "mtllib", "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg", "step", "bmat", "con", "curv",
-    "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "surf_1", "q0_1", "q1_1", "curv2d_1",
-    "surf_2", "q0_2", "q1_2", "curv2d_2", "bsp", "bzp", "cdc", "cdp", "res"};
+    "vt", "vn", "vp", "l", "p", "o", "g", "s", "mg", "usemtl", "mtllib", "maplib", "usemap", "bevel", "c_interp",
+    "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech", "cstype", "deg", "bmat", "step", "curv", "curv2",
+    "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "surf_1", "q0_1", "q1_1", "curv2d_1", "surf_2",
+    "q0_2", "q1_2", "curv2d_2", "bsp", "bzp", "cdc", "cdp", "res"};
   for(const char* k : known)
     if(s == k) return true;
   return false;
+}
+
+// The text CGAL's OBJ reader is given: CRLF line ends as LF, tabs as spaces (the reader skips
+// from one face index to the next space, so a tab-separated face would lose vertices), trailing
+// junk cut, ignored statements blanked. Lines keep their numbers, tokens their spelling, so that
+// diagnose_obj() can walk this text and name the lines of the file.
+inline std::string clean_obj_text(const std::string& text, Ignored_content& ignored)
+{
+  std::string clean;
+  clean.reserve(text.size() + 1);
+  for(std::size_t i = 0; i < text.size(); ++i) {
+    if(text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') { ++ignored.carriage_returns; continue; }
+    if(text[i] == '\t') { ++ignored.tabs; clean += ' '; continue; }
+    clean += text[i];
+  }
+  cut_trailing_junk(clean, true, ignored);
+  for(std::size_t b = 0; b < clean.size();) {
+    std::size_t e = clean.find('\n', b);
+    if(e == std::string::npos) e = clean.size();
+    std::size_t k = b;
+    while(k < e && is_space(clean[k])) ++k;
+    std::size_t k_end = k;
+    while(k_end < e && !is_space(clean[k_end]) && clean[k_end] != '#') ++k_end;
+    const std::string_view keyword = std::string_view(clean).substr(k, k_end - k);
+    if(is_ignored_obj_statement(keyword)) {
+      ignored.add_statement(keyword);
+      std::fill(clean.begin() + std::ptrdiff_t(b), clean.begin() + std::ptrdiff_t(e), ' ');
+    }
+    b = e + 1;
+  }
+  return clean;
 }
 
 inline void diagnose_obj(const std::string& fname, const std::string& text, Input_report& report)
@@ -534,7 +651,7 @@ inline void diagnose_obj(const std::string& fname, const std::string& text, Inpu
           diagnose_face_index(index, face, nv, where, " (written " + std::string(written) + " in the file)", report);
       }
       ++face;
-    } else if(unknown.empty() && !is_skipped_obj_statement(t[0])) {
+    } else if(unknown.empty() && !is_ignored_obj_statement(t[0])) {
       unknown = where + "unsupported OBJ statement " + quoted(t[0]);
     }
   }
@@ -586,7 +703,8 @@ void diagnose_binary_ply_records(const std::string& fname, const std::string& te
       for(const std::string& type : {p.list ? p.count_type : p.type, p.type})
         if(ply_type_size(type) == 0) {
           report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
-                           fname + ": the property '" + p.name + "' of '" + e.name + "' has the unknown type '" + type + "'");
+                           fname + ": the property " + quoted(p.name) + " of " + quoted(e.name) +
+                           " has the unknown type " + quoted(type));
           return;
         }
     for(long long item = 0; item < e.count; ++item) {
@@ -594,7 +712,7 @@ void diagnose_binary_ply_records(const std::string& fname, const std::string& te
         const std::size_t size = ply_type_size(p.list ? p.count_type : p.type);
         if(text.size() - at < size) {
           report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
-                           fname + ": the file ends inside " + e.name + " " + std::to_string(item) + " of the " +
+                           fname + ": the file ends inside " + escaped(e.name) + " " + std::to_string(item) + " of the " +
                            std::to_string(e.count) + " its header declares");
           return;
         }
@@ -606,14 +724,14 @@ void diagnose_binary_ply_records(const std::string& fname, const std::string& te
         const bool is_signed = p.count_type[0] != 'u';
         if(is_signed && (count >> (8 * size - 1)) != 0) {
           report.add_error(Input_issue_kind::unreadable_file, static_cast<std::size_t>(item),
-                           fname + ": " + e.name + " " + std::to_string(item) + " has a negative list size");
+                           fname + ": " + escaped(e.name) + " " + std::to_string(item) + " has a negative list size");
           return;
         }
         at += size;
         const std::size_t item_size = ply_type_size(p.type);
         if(count > (text.size() - at) / item_size) {
           report.add_error(Input_issue_kind::unreadable_file, static_cast<std::size_t>(item),
-                           fname + ": the file ends inside " + e.name + " " + std::to_string(item) + " of the " +
+                           fname + ": the file ends inside " + escaped(e.name) + " " + std::to_string(item) + " of the " +
                            std::to_string(e.count) + " its header declares (a list of " + std::to_string(count) + " values)");
           return;
         }
@@ -716,7 +834,7 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
       std::size_t first_line = 0;
       for(const Property& p : e.properties) {
         if(!tokens.next(token, token_line)) {
-          const std::string what = is_vertex ? "vertices" : is_face ? "faces" : "'" + e.name + "' items";
+          const std::string what = is_vertex ? "vertices" : is_face ? "faces" : quoted(e.name) + " items";
           report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
                            fname + ": " + declared(nv, nf) + " but the file ends after " + std::to_string(item) +
                            " " + what);
@@ -733,7 +851,7 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
         long long size = 0;
         if(!parse_integer(token, size) || size < 0) {
           report.add_error(Input_issue_kind::unreadable_file, i,
-                           at_line(fname, token_line) + e.name + " " + std::to_string(i) + " has a list size " +
+                           at_line(fname, token_line) + escaped(e.name) + " " + std::to_string(i) + " has a list size " +
                            quoted(token) + " that is not a count");
           return;
         }
@@ -741,7 +859,7 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
         for(long long c = 0; c < size; ++c) {
           if(!tokens.next(token, token_line)) {
             report.add_error(Input_issue_kind::unreadable_file, Input_issue::no_element,
-                             fname + ": " + declared(nv, nf) + " but the file ends inside " + e.name + " " +
+                             fname + ": " + declared(nv, nf) + " but the file ends inside " + escaped(e.name) + " " +
                              std::to_string(i));
             return;
           }
@@ -759,6 +877,21 @@ inline void diagnose_ply(const std::string& fname, const std::string& text, Inpu
         diagnose_coordinates(coordinates, i, at_line(fname, first_line), single_precision, report);
     }
   }
+}
+
+// Whether the header says "format ascii": only then may trailing NUL bytes be junk.
+inline bool ply_format_is_ascii(const std::string& text)
+{
+  Text_lines lines(text, 0, 1, '\0');
+  std::string_view l;
+  std::size_t number = 0;
+  while(lines.next(l, number)) {
+    const std::vector<std::string_view> t = split_tokens(l);
+    if(t.empty()) continue;
+    if(t[0] == "end_header") break;
+    if(t[0] == "format") return t.size() > 1 && t[1] == "ascii";
+  }
+  return false;
 }
 
 // Whether CGAL's reader must not see the file before diagnose_ply() has: CGAL sizes each list
