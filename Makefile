@@ -50,6 +50,7 @@ bench: build-release
 	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_simplification | tee doc/Quad_domains/simplification_results.txt
 	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_pipeline | tee doc/Quad_domains/pipeline_results.txt
 	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_scale | tee doc/Quad_domains/scale_results.txt
+	set -o pipefail; $(RELEASE_DIR)/benchmark/Quad_domains/benchmark_corpus | tee doc/Quad_domains/corpus_results.txt
 
 results: bench
 

@@ -299,6 +299,15 @@ std::string floor_text(const Graph& g, const char* none)
   return g.number_of_boundary_loops() == 0 ? std::to_string(g.patch_floor()) : std::string(none);
 }
 
+// The paper's Table 1 measures of a quad mesh and its folds.
+std::string quality_json(const QD::Quad_mesh_quality& q)
+{
+  std::ostringstream os;
+  os << std::setprecision(10) << "{\"angle_deviation_deg\": " << q.angle_deviation_deg << ", \"edge_ratio\": " << q.edge_ratio
+     << ", \"folded_quads\": " << q.folded_quads << ", \"bow_ties\": " << q.bow_ties << "}";
+  return os.str();
+}
+
 std::string stats_json(const Mesh& mesh, const Graph& g, double seconds)
 {
   std::ostringstream os;
@@ -316,6 +325,7 @@ std::string stats_json(const Mesh& mesh, const Graph& g, double seconds)
      << "  \"patches\": " << g.number_of_patches() << ",\n"
      << "  \"rectangular_patches\": " << g.number_of_rectangular_patches() << ",\n"
      << "  \"floor\": " << floor_text(g, "null") << ",\n"
+     << "  \"quality\": " << quality_json(QD::measure_quad_mesh(mesh)) << ",\n"
      << "  \"seconds\": {\"extraction\": " << seconds << "}\n"
      << "}\n";
   return os.str();
@@ -587,8 +597,10 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
   std::ostringstream os;
   os << std::setprecision(10) << "{\"vertices\": " << q.vertices << ", \"faces\": " << q.faces
      << ", \"irregular_vertices\": " << q.irregular_vertices << ", \"angle_deviation_deg\": " << q.angle_deviation_deg
-     << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads
-     << ", \"moved_samples\": " << r.remeshing.moved_samples << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
+     << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads << ", \"bow_ties\": " << q.bow_ties
+     << ", \"input\": " << quality_json(r.input_quality)
+     << ", \"fallback_rectangles\": " << r.parametrization.fallback_rectangles.size()
+     << ", \"folded_in_domain\": " << r.remeshing.folded_in_domain << ", \"moved_samples\": " << r.remeshing.moved_samples << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
   return os.str();
 }
 
@@ -851,7 +863,14 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
   os << "  domain: " << r.domain.number_of_rectangles() << " rectangles; remesh: " << q.faces << " quads, "
      << q.irregular_vertices << " irregular vertices, " << std::fixed << std::setprecision(2) << q.angle_deviation_deg
      << " deg from right angles, edge ratio " << std::setprecision(3) << q.edge_ratio << ", " << q.folded_quads
-     << " folded (" << r.remeshing.moved_samples << " samples moved to unfold quads)\n";
+     << " folded, " << q.bow_ties << " bow ties, " << r.remeshing.folded_in_domain << " folded in the domain ("
+     << r.remeshing.moved_samples << " samples moved to unfold quads)\n";
+  const QD::Quad_mesh_quality& in = r.input_quality;
+  os << "  input: " << std::setprecision(2) << in.angle_deviation_deg << " deg from right angles, edge ratio "
+     << std::setprecision(3) << in.edge_ratio << ", " << in.folded_quads << " folded, " << in.bow_ties << " bow ties\n";
+  if(!r.parametrization.fallback_rectangles.empty())
+    os << "  parametrization: " << r.parametrization.fallback_rectangles.size()
+       << " rectangles mapped by Tutte's barycentric map (their mean value map folded)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";

@@ -1,4 +1,4 @@
-foreach(benchmark benchmark_extraction benchmark_simplification benchmark_pipeline benchmark_scale)
+foreach(benchmark benchmark_extraction benchmark_simplification benchmark_pipeline benchmark_scale benchmark_corpus)
   add_executable(${benchmark} ${benchmark}.cpp)
   target_link_libraries(${benchmark} PRIVATE Quad_domains::Quad_domains)
   target_compile_definitions(${benchmark} PRIVATE QUAD_DOMAINS_DATA_DIR="${QUAD_DOMAINS_DATA_DIR}")

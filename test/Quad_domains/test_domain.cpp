@@ -51,6 +51,21 @@ Chain side_chain(const Graph& g, const QD::Quad_domain& d, QD::Domain_side s)
   return c;
 }
 
+// Of the triangles of `p` laid in `domains`: how many are laid nowhere, folded, and flat
+// (of zero area, as a triangle with three corners on one side of a rectangle is).
+std::array<std::size_t, 3> laid_folded_and_flat(const QD::Interpolation_domains& domains, const QD::Quad_domain_parametrization& p)
+{
+  std::array<std::size_t, 3> n{{0, 0, 0}};
+  for(const QD::Parametrized_triangle& t : p.triangles) {
+    const auto& x = p.vertex_points;
+    const QD::Laid_triangle l = domains.lay({{x[t.vertices[0]], x[t.vertices[1]], x[t.vertices[2]]}});
+    if(l.domain == QD::Laid_triangle::none) ++n[0];
+    else if(l.signed_area() < -1e-12) ++n[1];
+    else if(!(l.signed_area() > 1e-12)) ++n[2];
+  }
+  return n;
+}
+
 void expect_consistent_domain(const std::string& name, const Mesh& m, const Graph& g)
 {
   SCOPED_TRACE(name);
@@ -381,17 +396,13 @@ void expect_consistent_interpolation_domains(const std::string& name, const Mesh
   EXPECT_EQ(misplaced, 0u);
   EXPECT_EQ(not_greedy, 0u);
   EXPECT_EQ(never, 0u) << "of " << injective_vertex;
-  // The initial parametrization: every triangle laid, none folded.
+  // The initial parametrization: every triangle laid, none folded (those with three corners on
+  // one side, at a turn of a separatrix, lie flat on it).
   const QD::Quad_domain_parametrization initial = QD::parametrize_over_quad_domain(r.simplified_graph, d);
-  std::size_t unlaid = 0, folded = 0;
-  for(const QD::Parametrized_triangle& t : initial.triangles) {
-    const auto& p = initial.vertex_points;
-    const QD::Laid_triangle l = domains.lay({{p[t.vertices[0]], p[t.vertices[1]], p[t.vertices[2]]}});
-    if(l.domain == QD::Laid_triangle::none) ++unlaid;
-    else folded += l.signed_area() < -1e-12 ? 1 : 0;
-  }
-  EXPECT_EQ(unlaid, 0u);
-  EXPECT_EQ(folded, 0u);
+  const auto counts = laid_folded_and_flat(domains, initial);
+  EXPECT_EQ(counts[0], 0u);
+  EXPECT_EQ(counts[1], 0u);
+  EXPECT_TRUE(initial.fallback_rectangles.empty()); // mean value coordinates, on these smooth meshes
   std::cout << name << ": " << domains.size() << " interpolation domains, " << checked << " round trips, " << sides
             << " side points, " << initial.triangles.size() << " triangles laid\n";
 }
@@ -595,6 +606,7 @@ Remesh_check expect_valid_result(const std::string& name, const Mesh& m, const Q
   std::cout << name << ": smoothing " << sm.energy.front() << " -> " << sm.energy.back() << " in " << sm.partition.size()
             << " passes, folded triangles " << sm.flipped_before << " -> " << sm.flipped_after << ", "
             << sm.moved_to_other_rectangle << " vertices moved to another rectangle\n";
+  EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
   c.faces = out.number_of_faces();
   c.quality = QD::measure_quad_mesh(out);
   c.input = QD::measure_quad_mesh(m);
@@ -975,6 +987,64 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(loud.err.find("smooth (after resizing): pass 1 of at most 50, energy "), std::string::npos) << loud.err;
   EXPECT_NE(loud.out.find("seconds: extraction "), std::string::npos) << loud.out;
   EXPECT_NE(loud.out.find(", parametrization "), std::string::npos) << loud.out;
+}
+
+// A degenerate corner of the input (an interior vertex whose neighbours all sit on it) gives
+// mean value coordinates no meaning there; its rectangle falls back to Tutte's barycentric map,
+// which depends on the connectivity alone, and no triangle folds or lies flat.
+TEST(Parametrization, FallsBackToTutteWhereMeanValueCoordinatesFail)
+{
+  Mesh m;
+  QD::make_quad_grid(8, 8, {{2, 5}}, m); // with a hole, so that there are separatrices
+  const Graph g = QD::extract_separatrix_graph(m);
+  // A regular vertex inside a patch, and one of its neighbours.
+  Mesh::Vertex_index inside;
+  for(auto v : m.vertices()) {
+    bool on_arc = false;
+    for(auto h : CGAL::halfedges_around_target(v, m)) on_arc = on_arc || g.arc_of_halfedge(h) != QD::Quad_domain::none;
+    if(!on_arc && !CGAL::is_border(v, m) && m.degree(v) == 4) {
+      inside = v;
+      break;
+    }
+  }
+  ASSERT_NE(inside, Mesh::null_vertex());
+  for(auto w : CGAL::vertices_around_target(inside, m)) m.point(w) = m.point(inside); // a star of zero size
+  const Graph moved = QD::extract_separatrix_graph(m);
+  QD::Quad_domain d = QD::make_quad_domain(moved);
+  QD::size_quad_domain(d, QD::surface_side_lengths(d, moved), 1.0, 1.0);
+  const QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(moved, d);
+  EXPECT_EQ(p.fallback_rectangles.size(), 1u);
+  const auto counts = laid_folded_and_flat(QD::Interpolation_domains(d), p);
+  EXPECT_EQ(counts[0], 0u);
+  EXPECT_EQ(counts[1], 0u);
+  EXPECT_EQ(counts[2], 0u);
+}
+
+// Two artist meshes of the wild corpus on which the initial parametrization failed (CGAL's
+// iterative solver did not converge, and its message said "no one-to-one mapping"): their own
+// layout, patch by patch, now maps with no folded or flat triangle (the input's separatrices
+// do not turn).
+TEST(Parametrization, WildMeshesThatFailedMapEveryPatch)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* name : {"donkey_quad.obj", "snail_quad.obj"}) {
+    SCOPED_TRACE(name);
+    const std::string file = (std::filesystem::path(dir) / ".." / "wild" / name).string();
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh(file, m).has_errors()) << file;
+    const Graph g = QD::extract_separatrix_graph(m);
+    QD::Quad_domain d = QD::make_quad_domain(g);
+    const double l = mean_edge_length(m);
+    QD::size_quad_domain(d, QD::surface_side_lengths(d, g), 1 / (1.1 * l), 1.1 / l);
+    QD::Quad_domain_parametrization p;
+    ASSERT_NO_THROW(p = QD::parametrize_over_quad_domain(g, d));
+    const auto counts = laid_folded_and_flat(QD::Interpolation_domains(d), p);
+    EXPECT_EQ(counts[0], 0u);
+    EXPECT_EQ(counts[1], 0u);
+    EXPECT_EQ(counts[2], 0u);
+    std::cout << name << ": " << d.number_of_rectangles() << " rectangles, " << p.fallback_rectangles.size()
+              << " mapped by Tutte's map\n";
+  }
 }
 
 } // namespace

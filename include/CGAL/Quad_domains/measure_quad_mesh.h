@@ -8,6 +8,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
 #include <array>
@@ -39,6 +40,19 @@ double quad_corner_turn(const std::array<Point, 4>& p)
   return turn;
 }
 
+// Whether the quad p[0..3] is a bow tie in 3D: split along either diagonal, its two triangles'
+// normals are more than 90 degrees apart. (A reflex corner folds one split only.)
+template <class Point>
+bool is_bow_tie(const std::array<Point, 4>& p)
+{
+  auto folds = [&p](int a) { // the split along the diagonal from p[a] to p[a + 2]
+    const auto n1 = CGAL::cross_product(p[(a + 1) % 4] - p[a], p[(a + 2) % 4] - p[a]);
+    const auto n2 = CGAL::cross_product(p[(a + 2) % 4] - p[a], p[(a + 3) % 4] - p[a]);
+    return CGAL::to_double(n1 * n2) < 0;
+  };
+  return folds(0) && folds(1);
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
@@ -51,16 +65,27 @@ struct Quad_mesh_quality
   double angle_deviation_deg = 0;     ///< mean over quad corners of |angle - 90 degrees|
   double edge_ratio = 0;              ///< mean over quads of shortest / longest edge
   std::size_t folded_quads = 0;       ///< quads with a corner turned against the quad's normal
+  std::size_t bow_ties = 0;           ///< quads whose two diagonal splits both fold (normals more than 90 degrees apart)
 };
 
 /// \ingroup PkgQuadDomainsRef
 /// Measures the quads of `mesh` (faces with another number of sides are counted, not measured).
 /// A quad is folded when the normal of one of its corners (the cross product of its two edges)
-/// points against the quad's normal (Newell's), as at a bow tie or a reflex corner.
-template <class PolygonMesh>
-Quad_mesh_quality measure_quad_mesh(const PolygonMesh& mesh)
+/// points against the quad's normal (Newell's), as at a bow tie or a reflex corner; a bow tie
+/// when both its diagonal splits fold.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `mesh`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with
+///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
+///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Quad_mesh_quality measure_quad_mesh(const PolygonMesh& mesh, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const auto vpm = get_const_property_map(CGAL::vertex_point, mesh);
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, mesh));
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
   Quad_mesh_quality q;
@@ -96,6 +121,7 @@ Quad_mesh_quality measure_quad_mesh(const PolygonMesh& mesh)
     }
     ratios += longest > 0 ? shortest / longest : 0.0;
     q.folded_quads += internal::quad_corner_turn(p) > 0 ? 0 : 1;
+    q.bow_ties += internal::is_bow_tie(p) ? 1 : 0;
   }
   q.angle_deviation_deg = corners > 0 ? angles / double(corners) : 0.0;
   q.edge_ratio = quads > 0 ? ratios / double(quads) : 0.0;

@@ -1,22 +1,29 @@
 // The parametrization of the mesh over the abstract domain (Sec. 4.3): the triangle mesh M
 // obtained by splitting each quad along its shorter diagonal, each patch mapped onto its
 // rectangle with its boundary fixed (corners to corners, sides by arc length) and its interior
-// by mean value coordinates (CGAL's Surface_mesh_parameterization), which cannot fold on a
-// convex border.
+// by mean value coordinates (CGAL's Surface_mesh_parameterization). Positive weights on a
+// convex border give a one-to-one map (Floater), triangles with three corners on one side
+// aside (flat in any such map). Where rounding or a degenerate input quad still folds the map,
+// the patch falls back to Tutte's barycentric map (uniform weights, which depend on no geometry).
 #ifndef CGAL_QUAD_DOMAINS_PARAMETRIZE_OVER_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_PARAMETRIZE_OVER_QUAD_DOMAIN_H
 
 #include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/parameters.h>
 
+#include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <Eigen/SparseLU>
+
+#include <algorithm>
 #include <array>
 #include <numeric>
 #include <sstream>
@@ -44,11 +51,94 @@ struct Quad_domain_parametrization
   /// Per input vertex index, its domain point (initially, a vertex on a side or at a corner is
   /// given in the rectangle of least index among those around it).
   std::vector<Domain_point> vertex_points;
+  /// The rectangles whose mean value map folded a triangle, mapped by Tutte's barycentric map instead.
+  std::vector<std::size_t> fallback_rectangles;
 };
 
+namespace internal {
+
+// CGAL 5.5.1's get_error_message() lacks the line for ERROR_NO_TOPOLOGICAL_BALL, so from there
+// on it names the next code's error ("no one-to-one mapping" for a failed solve).
+inline const char* parameterization_error(Surface_mesh_parameterization::Error_code code)
+{
+  namespace SMP = Surface_mesh_parameterization;
+  switch(code) {
+  case SMP::OK: return "success";
+  case SMP::ERROR_EMPTY_MESH: return "the patch is empty";
+  case SMP::ERROR_NON_TRIANGULAR_MESH: return "the patch is not triangulated";
+  case SMP::ERROR_NO_TOPOLOGICAL_DISC: return "the patch is not a topological disc";
+  case SMP::ERROR_BORDER_TOO_SHORT: return "the patch's border is too short for four corners";
+  case SMP::ERROR_NON_CONVEX_BORDER: return "the four corners are not on the patch's border";
+  case SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "the linear system could not be solved";
+  default: return "the parameterizer failed";
+  }
+}
+
+// Per vertex of the patch mesh `pm`, a bit for each side of the rectangle it lies on (corners
+// on two, inner vertices on none), walking the border from `corner[0]`.
+template <class Patch_mesh>
+std::vector<unsigned> sides_of_vertices(const Patch_mesh& pm, const std::array<typename Patch_mesh::Vertex_index, 4>& corner,
+                                        typename Patch_mesh::Halfedge_index border)
+{
+  typedef typename Patch_mesh::Halfedge_index Halfedge;
+  std::vector<unsigned> sides(pm.number_of_vertices(), 0);
+  Halfedge start = border;
+  for(Halfedge h : CGAL::halfedges_around_face(border, pm))
+    if(pm.target(h) == corner[0]) start = h;
+  unsigned side = 0;
+  for(Halfedge h : CGAL::halfedges_around_face(start, pm)) {
+    const auto v = pm.target(h);
+    const bool at_corner = std::find(corner.begin(), corner.end(), v) != corner.end();
+    if(at_corner && v != corner[0]) ++side;
+    sides[std::size_t(v)] |= 1u << (side % 4);
+    if(at_corner) sides[std::size_t(v)] |= 1u << ((side + 3) % 4); // also on the side it ends
+  }
+  return sides;
+}
+
+// Maps the triangulated patch `pm` onto the unit square, `corner[k]` to corner k, by mean value
+// coordinates; by Tutte's barycentric map when that folds or flattens a triangle (`fallback`
+// set), other than those with three corners on one side (`sides`), which are flat in any such
+// map. Both solve with a sparse LU factorization: CGAL's default iterative solver does not
+// always converge. Throws `std::runtime_error` with `what` and CGAL's reason when both fail.
+template <class Patch_mesh, class UV_map>
+void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::Vertex_index, 4>& corner,
+                         typename Patch_mesh::Halfedge_index border, const std::vector<unsigned>& sides, UV_map uvmap,
+                         bool& fallback, const std::string& what)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef typename CGAL::Eigen_sparse_matrix<double>::EigenType Eigen_matrix;
+  typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen_matrix, Eigen::COLAMDOrdering<int>>> Solver;
+  typedef SMP::Square_border_arc_length_parameterizer_3<Patch_mesh> Border;
+  const Border square(corner[0], corner[1], corner[2], corner[3]);
+  // Every triangle counter-clockwise in the frame of corners 0, 1 and 3.
+  auto one_to_one = [&]() {
+    const auto o = uvmap[corner[0]], x = uvmap[corner[1]], y = uvmap[corner[3]];
+    const double mirror = CGAL::to_double((x.x() - o.x()) * (y.y() - o.y()) - (x.y() - o.y()) * (y.x() - o.x())) > 0 ? 1 : -1;
+    for(auto f : pm.faces()) {
+      const auto h = pm.halfedge(f);
+      if((sides[std::size_t(pm.source(h))] & sides[std::size_t(pm.target(h))] & sides[std::size_t(pm.target(pm.next(h)))]) != 0)
+        continue; // on one side of the square
+      const auto a = uvmap[pm.source(h)], b = uvmap[pm.target(h)], c = uvmap[pm.target(pm.next(h))];
+      const double area = CGAL::to_double((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
+      if(!(mirror * area > 0)) return false;
+    }
+    return true;
+  };
+  SMP::Error_code status = SMP::parameterize(pm, SMP::Mean_value_coordinates_parameterizer_3<Patch_mesh, Border, Solver>(square), border, uvmap);
+  fallback = status != SMP::OK || !one_to_one();
+  if(!fallback) return;
+  status = SMP::parameterize(pm, SMP::Barycentric_mapping_parameterizer_3<Patch_mesh, Border, Solver>(square), border, uvmap);
+  if(status != SMP::OK) throw std::runtime_error(what + ": " + parameterization_error(status));
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadDomainsRef
-/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized).
-/// Throws `std::runtime_error` naming the patch where the parameterizer fails.
+/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized): each
+/// patch by mean value coordinates, or by Tutte's barycentric map where those fold a triangle
+/// (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
+/// patch when it is not a disk with its four corners on its border.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the points of the vertices of the mesh of `graph`}
@@ -73,7 +163,6 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   typedef typename Kernel::Point_2 Point_2;
   typedef CGAL::Surface_mesh<Point_3> Patch_mesh;
   typedef typename Patch_mesh::Vertex_index Patch_vertex;
-  namespace SMP = CGAL::Surface_mesh_parameterization;
 
   CGAL_precondition(domain.number_of_rectangles() == 0 || domain.rectangle(0).size[0] > 0);
   const std::size_t none = Quad_domain::none;
@@ -102,6 +191,8 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
 
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
+    std::ostringstream name;
+    name << "parametrization of patch " << rect.patch << " (rectangle " << r << ") failed";
     Patch_mesh pm;
     std::vector<std::size_t> global; // patch mesh vertex -> input vertex index
     std::vector<std::size_t> used_roots;
@@ -132,28 +223,21 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
     }
     // The corners of the rectangle: the wedge of the face left of each side's first halfedge.
     std::array<Patch_vertex, 4> corner;
-    for(unsigned k = 0; k < 4; ++k) {
-      const halfedge_descriptor h = graph.dart_halfedge(rect.darts[k]);
-      corner[k] = vertex_of_corner(prev(h, mesh));
-    }
-    auto fail = [&](const std::string& why) {
-      std::ostringstream m;
-      m << "parametrization of patch " << rect.patch << " (rectangle " << r << ") failed: " << why;
-      throw std::runtime_error(m.str());
-    };
+    for(unsigned k = 0; k < 4; ++k) corner[k] = vertex_of_corner(prev(graph.dart_halfedge(rect.darts[k]), mesh));
     typename Patch_mesh::Halfedge_index border;
     for(auto h : pm.halfedges())
       if(pm.is_border(h)) {
         border = h;
         break;
       }
-    if(border == typename Patch_mesh::Halfedge_index()) fail("the patch has no border");
+    if(border == typename Patch_mesh::Halfedge_index()) throw std::runtime_error(name.str() + ": the patch has no border");
+    for(const Patch_vertex c : corner)
+      if(!pm.is_border(c)) throw std::runtime_error(name.str() + ": a corner is not on the patch's border");
+    const std::vector<unsigned> sides = internal::sides_of_vertices(pm, corner, border);
     auto uvmap = pm.template add_property_map<Patch_vertex, Point_2>("v:uv").first;
-    typedef SMP::Square_border_arc_length_parameterizer_3<Patch_mesh> Border;
-    typedef SMP::Mean_value_coordinates_parameterizer_3<Patch_mesh, Border> Parameterizer;
-    const SMP::Error_code status =
-        SMP::parameterize(pm, Parameterizer(Border(corner[0], corner[1], corner[2], corner[3])), border, uvmap);
-    if(status != SMP::OK) fail(SMP::get_error_message(status));
+    bool fallback = false;
+    internal::map_patch_to_square(pm, corner, border, sides, uvmap, fallback, name.str());
+    if(fallback) result.fallback_rectangles.push_back(r);
 
     // The parameterizer's square may be turned or mirrored: bring corner k to corner k of the
     // unit square, then scale to the rectangle's size.

@@ -35,6 +35,10 @@ struct Remesh_statistics
   /// Samples moved off their integer point (within 0.45 units of it along u and v, maybe
   /// across a glued side; never those at corners or on unglued sides) to unfold the quads around them.
   std::size_t moved_samples = 0;
+  /// Quads whose four samples, in the chart of the quad's rectangle (across a glued side for a
+  /// sample made from the rectangle there), are not a counter-clockwise convex quadrilateral:
+  /// folded in the parameter domain. The unfolding never makes one.
+  std::size_t folded_in_domain = 0;
 };
 
 namespace internal {
@@ -50,6 +54,48 @@ struct Sample_site
   bool fixed = false;
 };
 
+// The unit square of the domain that a quad of the remesh samples: its rectangle, the integer
+// point of its corner (i, j), and its vertices, the samples at (i, j), (i + 1, j),
+// (i + 1, j + 1) and (i, j + 1).
+struct Remesh_cell
+{
+  std::size_t rectangle = 0;
+  double i = 0, j = 0;
+  std::array<std::size_t, 4> vertices{};
+};
+
+// Where sample `s` lies in the frame of rectangle `r`, for the quad of `r` that has it at the
+// integer point `at`: its own point if it was made from `r` there, else carried across the side
+// of its rectangle that lands its integer point on `at`.
+inline std::array<double, 2> sample_in_rectangle(const Quad_domain& domain, const Sample_site& s, std::size_t r,
+                                                 const std::array<double, 2>& at)
+{
+  if(s.fixed || (s.rectangle == r && s.i == at[0] && s.j == at[1])) return {{at[0] + (s.fixed ? 0 : s.du), at[1] + (s.fixed ? 0 : s.dv)}};
+  for(unsigned k = 0; k < 4; ++k) {
+    const Domain_side side{s.rectangle, k};
+    if(!domain.is_glued(side) || domain.glued(side).rectangle != r) continue;
+    const std::array<double, 2> q = domain.across(side, s.i, s.j);
+    if(std::abs(q[0] - at[0]) + std::abs(q[1] - at[1]) > 1e-6) continue;
+    return domain.across(side, s.i + s.du, s.j + s.dv);
+  }
+  return at; // not reached for samples of a side or a corner of r
+}
+
+// Whether the samples of `cell` make a counter-clockwise convex quadrilateral in the chart of
+// its rectangle.
+inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& cell, const std::vector<Sample_site>& site)
+{
+  std::array<std::array<double, 2>, 4> p;
+  const double offsets[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for(unsigned k = 0; k < 4; ++k)
+    p[k] = sample_in_rectangle(domain, site[cell.vertices[k]], cell.rectangle, {{cell.i + offsets[k][0], cell.j + offsets[k][1]}});
+  for(unsigned k = 0; k < 4; ++k) {
+    const auto &a = p[k], &b = p[(k + 1) % 4], &c = p[(k + 2) % 4];
+    if(!((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) > 0)) return false;
+  }
+  return true;
+}
+
 // Moves samples of folded quads within 0.45 units of their integer point (across a side if
 // need be), on the surface as the parametrization places them, so that the quads around them
 // unfold. Each such sample in turn goes to the best position of a grid over its reach, then of
@@ -59,7 +105,7 @@ struct Sample_site
 // helps. Returns the number of samples moved.
 template <class Remesh, class Hit, class SurfacePoint>
 std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator, std::vector<Sample_site>& site,
-                         std::vector<Hit>& hit, const SurfacePoint& surface_point)
+                         std::vector<Hit>& hit, const SurfacePoint& surface_point, const std::vector<Remesh_cell>& cells)
 {
   typedef typename Remesh::Vertex_index Vertex;
   typedef typename Remesh::Face_index Face;
@@ -126,6 +172,14 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
         x.du = (std::min)((std::max)(du, -reach), reach);
         x.dv = (std::min)((std::max)(dv, -reach), reach);
         if(x.du == s.du && x.dv == s.dv) return;
+        // Never a quad folded in the parameter domain.
+        const Sample_site keep = s;
+        s = x;
+        bool convex = true;
+        for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+          convex = convex && (f == Remesh::null_face() || is_convex_in_domain(domain, cells[std::size_t(f)], site));
+        s = keep;
+        if(!convex) return;
         const Domain_point p = domain.settled({s.rectangle, s.i + x.du, s.j + x.dv});
         const auto& size = domain.rectangle(p.rectangle).size;
         if(p.u < 0 || p.v < 0 || p.u > double(size[0]) || p.v > double(size[1])) return;
@@ -340,6 +394,7 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
   };
   for(auto v : out.vertices()) out.point(v) = surface_point(hit[std::size_t(v)]);
 
+  std::vector<internal::Remesh_cell> cells; // per face
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
     const long w = long(rect.size[0]), h = long(rect.size[1]);
@@ -353,11 +408,15 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
           throw std::runtime_error(m.str());
         }
         rectangle_of_face[f] = r;
+        cells.push_back(internal::Remesh_cell{r, double(i), double(j),
+                                              {{std::size_t(grid(i, j)), std::size_t(grid(i + 1, j)), std::size_t(grid(i + 1, j + 1)), std::size_t(grid(i, j + 1))}}});
       }
   }
   Remesh_statistics statistics;
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::unfold_quads), true))
-    statistics.moved_samples = internal::unfold_quads(out, domain, locator, site, hit, surface_point);
+    statistics.moved_samples = internal::unfold_quads(out, domain, locator, site, hit, surface_point, cells);
+  for(auto f : out.faces())
+    statistics.folded_in_domain += internal::is_convex_in_domain(domain, cells[std::size_t(f)], site) ? 0 : 1;
   remesh = std::move(out);
   return statistics;
 }
