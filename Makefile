@@ -24,8 +24,11 @@ demo: build-release
 test-release: build-release
 	cd $(RELEASE_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The remesh at two densities of the six largest shared meshes runs in Release only (the same
+# code runs in Debug on the other shared and generated meshes): it repeats Release's run there.
+LARGE_REMESH_TESTS := ValidAtTwoDensities/(bolt|bunny|fertility_fine|joint|rockerarm|sculpt)_
 test-debug: build-debug
-	cd $(DEBUG_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(DEBUG_DIR) && ctest --output-on-failure -j $(JOBS) -E '$(LARGE_REMESH_TESTS)'
 
 test: test-release test-debug
 
@@ -33,15 +36,14 @@ test: test-release test-debug
 # in Debug); any report fails the test that made it.
 SANITIZE_DIR := build/sanitize
 # The remesh at two densities of the six largest shared meshes (5k to 27k quads) takes 5 to 50
-# minutes each under the sanitizers; the same code runs on the other shared and generated meshes.
-SANITIZE_EXCLUDE := ValidAtTwoDensities/(bolt|bunny|fertility_fine|joint|rockerarm|sculpt)_
+# minutes each under the sanitizers, and is left out as in Debug.
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)'
+	  ctest --output-on-failure -j $(JOBS) -E '$(LARGE_REMESH_TESTS)'
 
 # Prints every benchmark and writes the results tables of the documentation anew, measured on
 # this machine.
