@@ -112,6 +112,7 @@ struct Quad_domain_result
   CGAL::Surface_mesh<Point_3> remesh;          ///< with the face property "f:rectangle"
   Remesh_statistics remeshing;                 ///< what the remesh did besides sampling (unfolding)
   Quad_mesh_quality remesh_quality;            ///< `measure_quad_mesh()` of `remesh`
+  Quad_mesh_quality input_quality;             ///< `measure_quad_mesh()` of the input, to judge the remesh against
   double domain_seconds = 0;                   ///< wall-clock time of building the domain and its first sizing, in seconds
   double parametrization_seconds = 0;          ///< of the parametrization, both smoothings and the final sizing, in seconds
   double remesh_seconds = 0;                   ///< of the remesh and its measurement, in seconds
@@ -176,6 +177,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   Quad_domains::Quad_domain_result<PolygonMesh> r(std::move(initial), std::move(simplified), stats);
   r.before = Quad_domains::count_graph(r.initial_graph, np);
   r.after = Quad_domains::count_graph(r.simplified_graph, np);
+  r.input_quality = Quad_domains::measure_quad_mesh(mesh, np);
   r.extraction_seconds = std::chrono::duration<double>(t1 - t0).count();
   r.simplification_seconds = std::chrono::duration<double>(t2 - t1).count();
 
