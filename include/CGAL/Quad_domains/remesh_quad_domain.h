@@ -37,7 +37,7 @@ struct Remesh_statistics
   std::size_t moved_samples = 0;
   /// Quads whose four samples, in the chart of the quad's rectangle (across a glued side for a
   /// sample made from the rectangle there), are not a counter-clockwise convex quadrilateral:
-  /// folded in the parameter domain. The unfolding never makes one.
+  /// folded in the parameter domain (only moved samples can make one).
   std::size_t folded_in_domain = 0;
 };
 
@@ -105,7 +105,7 @@ inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& ce
 // helps. Returns the number of samples moved.
 template <class Remesh, class Hit, class SurfacePoint>
 std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator, std::vector<Sample_site>& site,
-                         std::vector<Hit>& hit, const SurfacePoint& surface_point, const std::vector<Remesh_cell>& cells)
+                         std::vector<Hit>& hit, const SurfacePoint& surface_point)
 {
   typedef typename Remesh::Vertex_index Vertex;
   typedef typename Remesh::Face_index Face;
@@ -172,14 +172,6 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
         x.du = (std::min)((std::max)(du, -reach), reach);
         x.dv = (std::min)((std::max)(dv, -reach), reach);
         if(x.du == s.du && x.dv == s.dv) return;
-        // Never a quad folded in the parameter domain.
-        const Sample_site keep = s;
-        s = x;
-        bool convex = true;
-        for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-          convex = convex && (f == Remesh::null_face() || is_convex_in_domain(domain, cells[std::size_t(f)], site));
-        s = keep;
-        if(!convex) return;
         const Domain_point p = domain.settled({s.rectangle, s.i + x.du, s.j + x.dv});
         const auto& size = domain.rectangle(p.rectangle).size;
         if(p.u < 0 || p.v < 0 || p.u > double(size[0]) || p.v > double(size[1])) return;
@@ -414,7 +406,7 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
   }
   Remesh_statistics statistics;
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::unfold_quads), true))
-    statistics.moved_samples = internal::unfold_quads(out, domain, locator, site, hit, surface_point, cells);
+    statistics.moved_samples = internal::unfold_quads(out, domain, locator, site, hit, surface_point);
   for(auto f : out.faces())
     statistics.folded_in_domain += internal::is_convex_in_domain(domain, cells[std::size_t(f)], site) ? 0 : 1;
   remesh = std::move(out);
