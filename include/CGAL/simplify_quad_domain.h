@@ -151,6 +151,17 @@ struct Quad_domain_result
 ///     \cgalParamType{a callable taking a `const Quad_domains::Smoothing_progress&`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_passes}
+///     \cgalParamDescription{the most passes of each run of the smoothing}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{50}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_tolerance}
+///     \cgalParamDescription{each run of the smoothing stops when three passes in a row lower the energy by
+///       less than this fraction of it each, on average}
+///     \cgalParamType{double}
+///     \cgalParamDefault{1e-4}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{unfold_quads}
 ///     \cgalParamDescription{whether the remesh moves samples off their integer points to unfold
 ///       quads (`Quad_domains::remesh_quad_domain()`)}
@@ -212,7 +223,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   // Sizing interleaved with smoothing (Sec. 4.6): sized again from the smoothed map's stretch;
   // every point keeps its place relative to its rectangle, and the smoothing goes on.
   r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
-  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
   {
     std::vector<std::array<std::size_t, 2>> old_size(r.domain.number_of_rectangles());
     for(std::size_t i = 0; i < old_size.size(); ++i) old_size[i] = r.domain.rectangle(i).size;
@@ -226,7 +237,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
     }
   }
   const Quad_domains::Smoothing_statistics first = r.smoothing;
-  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, 50, 1e-4, np);
+  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
   r.smoothing.flipped_before = first.flipped_before;
   r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle;
   if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {

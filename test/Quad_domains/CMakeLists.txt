@@ -22,6 +22,8 @@ quad_domains_test(test_corridors test_corridors.cpp)
 target_compile_options(test_corridors PRIVATE $<$<CONFIG:Debug>:-O2>)
 quad_domains_test(test_domain test_domain.cpp)
 target_compile_options(test_domain PRIVATE $<$<CONFIG:Debug>:-O2>)
+quad_domains_test(test_smoothing test_smoothing.cpp)
+target_compile_options(test_smoothing PRIVATE $<$<CONFIG:Debug>:-O2>)
 
 # Install into a fresh prefix and build a user's project against it alone.
 add_test(NAME install_and_consume

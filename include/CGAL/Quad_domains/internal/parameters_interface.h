@@ -18,4 +18,6 @@ QUAD_DOMAINS_add_named_parameter(scale_interval_t, scale_interval, scale_interva
 QUAD_DOMAINS_add_named_parameter(vertex_domain_point_t, vertex_domain_point, vertex_domain_point_map)
 QUAD_DOMAINS_add_named_parameter(snapping_distance_t, snapping_distance, snapping_distance)
 QUAD_DOMAINS_add_named_parameter(smoothing_progress_t, smoothing_progress, smoothing_progress)
+QUAD_DOMAINS_add_named_parameter(smoothing_passes_t, smoothing_passes, smoothing_passes)
+QUAD_DOMAINS_add_named_parameter(smoothing_tolerance_t, smoothing_tolerance, smoothing_tolerance)
 QUAD_DOMAINS_add_named_parameter(unfold_quads_t, unfold_quads, unfold_quads)
