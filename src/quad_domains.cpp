@@ -99,6 +99,8 @@ const std::map<std::string, std::string> command_help = {
      "    remesh.obj                the quad remesh\n"
      "  The last three need every patch of the simplified graph to be a rectangle.\n"
      "  --edge-length L       target edge length of the remesh (default: the input's mean edge length)\n"
+     "  --sizing FIT          shapes (default) or lengths: one length per class of sides that must be\n"
+     "                        equal, fitted to the rectangles' shapes, or the paper's mean of the sides\n"
      "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
      "  --features MODE       none (default), freeze or snap. freeze: separatrices on creases are never\n"
      "                        deleted; snap: they may be (Sec. 3.7). With both, the smoothing pulls\n"
@@ -488,6 +490,7 @@ struct Simplify_options
   bool quiet = false;
   bool report = false; // also write report.html
   bool unfold = true;  // move samples of folded quads (--no-unfold: keep integer points)
+  QD::Sizing_fit sizing = QD::Sizing_fit::shapes;
 };
 
 Simplify_options simplify_options(const Arguments& args)
@@ -516,6 +519,10 @@ Simplify_options simplify_options(const Arguments& args)
   o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
   if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
   o.unfold = !args.flag("--no-unfold");
+  const std::string fit = args.value("--sizing", "shapes");
+  if(fit == "shapes") o.sizing = QD::Sizing_fit::shapes;
+  else if(fit == "lengths") o.sizing = QD::Sizing_fit::lengths;
+  else throw Bad_usage("--sizing takes shapes or lengths, not '" + fit + "'");
   o.quiet = args.flag("--quiet");
   o.report = args.flag("--report");
 #ifndef QUAD_DOMAINS_WITH_REPORT
@@ -586,6 +593,7 @@ std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
   std::ostringstream os;
   os << std::setprecision(10) << "{\"built\": true, \"rectangles\": " << r.domain.number_of_rectangles()
      << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
+     << ", \"sizing\": \"" << (r.sizing.fit == QD::Sizing_fit::shapes ? "shapes" : "lengths") << "\""
      << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread << "}";
   return os.str();
 }
@@ -735,6 +743,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .target_edge_length(o.edge_length)
                       .snapping_distance(o.snap_distance)
                       .unfold_quads(o.unfold)
+                      .sizing_fit(o.sizing)
                       .progress(std::function<void(const QD::Cycle_report&)>(progress))
                       .smoothing_progress(std::function<void(const QD::Smoothing_progress&)>(smoothing_progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
@@ -944,7 +953,7 @@ int dispatch(int argc, char** argv)
   if(command == "simplify")
     return run_simplify(Arguments(argc, argv, 2,
                                   {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-moves",
-                                   "--time-limit", "--opening-scan", "--threads", "--edge-length"},
+                                   "--time-limit", "--opening-scan", "--threads", "--edge-length", "--sizing"},
                                   {"--quiet", "--report", "--no-unfold"}));
   if(command == "generate")
     return run_generate(

@@ -137,6 +137,13 @@ struct Quad_domain_result
 ///     \cgalParamDescription{the interval of scales w of the sizing (Sec. 4.6); overrides `target_edge_length`}
 ///     \cgalParamType{`std::pair<double, double>`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{sizing_fit}
+///     \cgalParamDescription{how the sizing (Sec. 4.6, `Quad_domains::size_quad_domain()`) fits one length
+///       per side class: `Quad_domains::Sizing_fit::lengths` (the paper's: the mean of the class's
+///       sides) or `Quad_domains::Sizing_fit::shapes` (each rectangle's aspect, beyond the paper)}
+///     \cgalParamType{`Quad_domains::Sizing_fit`}
+///     \cgalParamDefault{`Quad_domains::Sizing_fit::shapes`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{snapping_distance}
 ///     \cgalParamDescription{with `feature_handling` `snap` or `freeze` and creases in
 ///       `edge_is_constrained_map`: how far from a rectangle side, in units of the domain, a
@@ -217,8 +224,9 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
     }
     interval = Quad_domains::scale_interval_for_edge_length(length);
   }
+  const Quad_domains::Sizing_fit fit = choose_parameter(get_parameter(np, Quad_domains::internal_np::sizing_fit), Quad_domains::Sizing_fit::shapes);
   r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
-                                            interval.first, interval.second);
+                                            interval.first, interval.second, 1001, fit);
   const auto t3 = Clock::now();
   // Sizing interleaved with smoothing (Sec. 4.6): sized again from the smoothed map's stretch;
   // every point keeps its place relative to its rectangle, and the smoothing goes on.
@@ -229,7 +237,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
     for(std::size_t i = 0; i < old_size.size(); ++i) old_size[i] = r.domain.rectangle(i).size;
     r.sizing = Quad_domains::size_quad_domain(
         r.domain, Quad_domains::parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph, np),
-        interval.first, interval.second);
+        interval.first, interval.second, 1001, fit);
     for(Quad_domains::Domain_point& p : r.parametrization.vertex_points) {
       if(p.rectangle == Quad_domains::Quad_domain::none) continue;
       p.u *= double(r.domain.rectangle(p.rectangle).size[0]) / double(old_size[p.rectangle][0]);

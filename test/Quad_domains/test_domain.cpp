@@ -125,12 +125,36 @@ void expect_consistent_domain(const std::string& name, const Mesh& m, const Grap
   EXPECT_EQ(valence_sum, 4 * d.number_of_rectangles());
 }
 
+// The objective of Sizing_fit::shapes for class lengths `l`, at its best common scale: per
+// rectangle of width W and height H (means of opposite measured sides), weight W H / mean,
+// (log l_u - log l_v - log(W / H))^2 + weight_of_size (log l_u + log l_v - log(W H) + 2 c)^2.
+double shape_objective(const QD::Quad_domain& d, const std::vector<double>& lengths, const std::vector<double>& l)
+{
+  std::vector<double> weight, aspect, size;
+  for(std::size_t r = 0; r < d.number_of_rectangles(); ++r) {
+    const double w = 0.5 * (lengths[4 * r] + lengths[4 * r + 2]), h = 0.5 * (lengths[4 * r + 1] + lengths[4 * r + 3]);
+    if(!(w > 0 && h > 0)) continue;
+    const double u = std::log(l[d.side_class({r, 0})]), v = std::log(l[d.side_class({r, 1})]);
+    weight.push_back(w * h);
+    aspect.push_back(u - v - std::log(w / h));
+    size.push_back(u + v - std::log(w * h));
+  }
+  const double total = std::accumulate(weight.begin(), weight.end(), 0.0);
+  double mean_size = 0;
+  for(std::size_t i = 0; i < weight.size(); ++i) mean_size += weight[i] * size[i] / total;
+  double j = 0;
+  for(std::size_t i = 0; i < weight.size(); ++i)
+    j += weight[i] / (total / double(weight.size())) *
+         (aspect[i] * aspect[i] + QD::shape_fit_size_weight * (size[i] - mean_size) * (size[i] - mean_size));
+  return j;
+}
+
 void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const Graph& g, double edge_length)
 {
   SCOPED_TRACE(name);
   const std::vector<double> lengths = QD::surface_side_lengths(d, g);
   const auto [w_min, w_max] = QD::scale_interval_for_edge_length(edge_length);
-  const QD::Domain_sizing s = QD::size_quad_domain(d, lengths, w_min, w_max);
+  const QD::Domain_sizing s = QD::size_quad_domain(d, lengths, w_min, w_max, 1001, QD::Sizing_fit::lengths);
   EXPECT_GE(s.scale, w_min);
   EXPECT_LE(s.scale, w_max);
   std::size_t unequal = 0;
@@ -165,7 +189,7 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
   EXPECT_DOUBLE_EQ(s.largest_class_spread, *std::max_element(ratio.begin(), ratio.end()));
   for(double w : {w_min, w_max}) {
     QD::Quad_domain copy = d;
-    const QD::Domain_sizing at = QD::size_quad_domain(copy, lengths, w, w, 1);
+    const QD::Domain_sizing at = QD::size_quad_domain(copy, lengths, w, w, 1, QD::Sizing_fit::lengths);
     EXPECT_GE(at.rounding_error, s.rounding_error);
   }
   // Total size tracks the target: halving the edge length doubles each size, roughly.
@@ -178,6 +202,23 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
             << ", rounding error " << s.rounding_error << "\n";
   EXPECT_GT(sized, 0.5 * total / edge_length);
   EXPECT_LT(sized, 2.0 * total / edge_length + 4.0 * double(d.number_of_rectangles()));
+
+  // The shape fit: no class lengths fit the rectangles' aspects and sizes better (its
+  // objective, re-derived here, at its best shift is at most that of the class means), and the
+  // rectangles keep the measured total area.
+  QD::Quad_domain shaped = d;
+  const QD::Domain_sizing f = QD::size_quad_domain(shaped, lengths, w_min, w_max, 1001, QD::Sizing_fit::shapes);
+  EXPECT_EQ(f.fit, QD::Sizing_fit::shapes);
+  const double fitted = shape_objective(d, lengths, f.class_lengths), means = shape_objective(d, lengths, s.class_lengths);
+  EXPECT_LE(fitted, means + 1e-6 * (1 + means));
+  double area = 0, fitted_area = 0;
+  for(std::size_t r = 0; r < d.number_of_rectangles(); ++r) {
+    const double w = 0.5 * (lengths[4 * r] + lengths[4 * r + 2]), h = 0.5 * (lengths[4 * r + 1] + lengths[4 * r + 3]);
+    area += w > 0 && h > 0 ? w * h : 0.0;
+    fitted_area += f.class_lengths[d.side_class({r, 0})] * f.class_lengths[d.side_class({r, 1})];
+  }
+  EXPECT_NEAR(fitted_area, area, 1e-9 * area);
+  std::cout << name << ": shape fit objective " << fitted << " (class means: " << means << ")\n";
 }
 
 double mean_edge_length(const Mesh& m)

@@ -1,6 +1,9 @@
 // Integer sizes of the domain's rectangles (Sec. 4.6): one length per class of sides that must
-// be equal, by least squares against measured lengths, then scaled by w and rounded to integers
-// of at least 1, w chosen in an interval to make the rounding error least.
+// be equal, fitted by least squares to measured lengths, then scaled by w and rounded to
+// integers of at least 1, w chosen in an interval to make the rounding error least. The paper
+// fits each class to the mean of its sides; where a class ties lengths far apart (artist
+// meshes: a hundredfold), that mean stretches every short rectangle of the class, so the
+// default fits the rectangles' shapes instead (beyond the paper, Sizing_fit::shapes).
 #ifndef CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 
@@ -12,6 +15,9 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -25,12 +31,33 @@ namespace CGAL {
 namespace Quad_domains {
 
 /// \ingroup PkgQuadDomainsRef
+/// How `size_quad_domain()` fits one length per side class to the measured side lengths.
+enum class Sizing_fit {
+  /// The paper's (Sec. 4.6): each class the mean of its sides' lengths.
+  lengths,
+  /// Beyond the paper: the rectangles' shapes. In logarithms x of the class lengths, per
+  /// rectangle of width W and height H (the means of its opposite sides), x_u - x_v = log(W / H)
+  /// and, with weight `shape_fit_size_weight`, x_u + x_v = log(W H), each weighted by W H;
+  /// least squares, then all lengths scaled so that the rectangles' total area is the measured
+  /// one. A rectangle then keeps its aspect even where its classes tie lengths far apart, and
+  /// the density follows its area instead; the remesh's quads are squarer.
+  shapes
+};
+
+/// \ingroup PkgQuadDomainsRef
+/// The weight of the size equations against the aspect equations in `Sizing_fit::shapes`
+/// (measured on the corpus: 1 keeps the density nearly even but not the shapes; 0.1 and below
+/// keep the shapes, at 0.03 best).
+constexpr double shape_fit_size_weight = 0.03;
+
+/// \ingroup PkgQuadDomainsRef
 /// What sizing chose (Sec. 4.6).
 struct Domain_sizing
 {
+  Sizing_fit fit = Sizing_fit::shapes; ///< how the class lengths were fitted
   double scale = 0;                 ///< w: integer size = round(w * length)
   double rounding_error = 0;        ///< mean over sides of ((size - w * length) / (w * length))^2
-  std::vector<double> class_lengths; ///< least-squares length of each side class
+  std::vector<double> class_lengths; ///< the fitted length of each side class (`Sizing_fit`)
   std::vector<std::size_t> class_sizes; ///< the integer size of each side class
   /// Per side class, its longest side's length over its shortest's (sides of length 0, not
   /// measured, left out): how far the layout ties together lengths that differ on the surface,
@@ -39,20 +66,77 @@ struct Domain_sizing
   double largest_class_spread = 1; ///< the largest of them
 };
 
+namespace internal {
+
+// The class lengths of `Sizing_fit::shapes` (see there). Classes no rectangle measures keep
+// `mean_lengths` (a faint pull on every class keeps the system regular); the means are also
+// the answer if the system cannot be solved.
+inline std::vector<double> shape_fitted_class_lengths(const Quad_domain& domain, const std::vector<double>& side_lengths,
+                                                      const std::vector<double>& mean_lengths, double size_weight)
+{
+  const std::size_t n = domain.number_of_side_classes();
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(n));
+  // Adds weight * (sum of coef * x - target)^2.
+  auto add_row = [&](std::vector<std::pair<std::size_t, double>> row, double target, double weight) {
+    for(const auto& a : row) {
+      rhs(Eigen::Index(a.first)) += weight * a.second * target;
+      for(const auto& b : row) entries.emplace_back(Eigen::Index(a.first), Eigen::Index(b.first), weight * a.second * b.second);
+    }
+  };
+  double total_area = 0, measured = 0;
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    const double w = 0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), h = 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3]);
+    if(w > 0 && h > 0) total_area += w * h, measured += 1;
+  }
+  const double unit = measured > 0 ? total_area / measured : 1.0; // weights relative to the mean rectangle
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    const double w = 0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), h = 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3]);
+    if(!(w > 0 && h > 0)) continue;
+    const std::size_t a = domain.side_class({r, 0}), b = domain.side_class({r, 1});
+    add_row({{a, 1.0}, {b, -1.0}}, std::log(w / h), w * h / unit);
+    add_row({{a, 1.0}, {b, 1.0}}, std::log(w * h), size_weight * w * h / unit);
+  }
+  double mean = 0, positive = 0;
+  for(double l : mean_lengths)
+    if(l > 0) mean += l, positive += 1;
+  mean = positive > 0 ? mean / positive : 1.0;
+  for(std::size_t c = 0; c < n; ++c) add_row({{c, 1.0}}, std::log(mean_lengths[c] > 0 ? mean_lengths[c] : mean), 1e-6);
+  Eigen::SparseMatrix<double> m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  m.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(m);
+  const Eigen::VectorXd x = solver.info() == Eigen::Success ? Eigen::VectorXd(solver.solve(rhs)) : Eigen::VectorXd();
+  if(solver.info() != Eigen::Success || !x.allFinite()) return mean_lengths;
+  std::vector<double> lengths(n);
+  for(std::size_t c = 0; c < n; ++c) lengths[c] = std::exp(x(Eigen::Index(c)));
+  // The same total area as measured: the density follows the target, the fit only the shapes.
+  double fitted_area = 0;
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    fitted_area += lengths[domain.side_class({r, 0})] * lengths[domain.side_class({r, 1})];
+  if(fitted_area > 0 && total_area > 0) {
+    const double k = std::sqrt(total_area / fitted_area);
+    for(double& l : lengths) l *= k;
+  }
+  return lengths;
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadDomainsRef
 /// Sizes of the side classes of `domain` from a measured length per rectangle side
-/// (`side_lengths[4 * rectangle + side]`): each class gets the least-squares fit, the mean of
-/// its sides; the sizes are round(w * length), at least 1, with w among `samples` evenly
-/// spaced values of [w_min, w_max] giving the least mean squared relative rounding error (the
-/// smallest such w on ties). Sets the sizes of `domain`.
+/// (`side_lengths[4 * rectangle + side]`): each class gets a length fitted as `fit` says (the
+/// mean of its sides with `Sizing_fit::lengths`); the sizes are round(w * length), at least 1,
+/// with w among `samples` evenly spaced values of [w_min, w_max] giving the least mean squared
+/// relative rounding error (the smallest such w on ties). Sets the sizes of `domain`.
 inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<double>& side_lengths, double w_min,
-                                      double w_max, std::size_t samples = 1001)
+                                      double w_max, std::size_t samples = 1001, Sizing_fit fit = Sizing_fit::shapes)
 {
   if(!(w_min > 0) || !(w_max >= w_min) || !std::isfinite(w_max))
     throw std::invalid_argument("the interval of scales must satisfy 0 < w_min <= w_max < infinity");
   CGAL_precondition(side_lengths.size() == 4 * domain.number_of_rectangles());
   const std::size_t n = domain.number_of_side_classes();
   Domain_sizing s;
+  s.fit = fit;
   s.class_lengths.assign(n, 0);
   std::vector<double> members(n, 0), shortest(n, std::numeric_limits<double>::infinity()), longest(n, 0);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
@@ -70,6 +154,8 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
     s.class_spreads[c] = longest[c] > 0 ? longest[c] / shortest[c] : 1.0;
     s.largest_class_spread = (std::max)(s.largest_class_spread, s.class_spreads[c]);
   }
+  if(fit == Sizing_fit::shapes)
+    s.class_lengths = internal::shape_fitted_class_lengths(domain, side_lengths, s.class_lengths, shape_fit_size_weight);
 
   auto size_at = [&](double w, std::size_t c) {
     return (std::max)(std::size_t(1), std::size_t(std::llround(w * s.class_lengths[c])));
