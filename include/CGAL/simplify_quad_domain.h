@@ -142,7 +142,7 @@ struct Quad_domain_result
 ///       per side class: `Quad_domains::Sizing_fit::lengths` (the paper's: the mean of the class's
 ///       sides) or `Quad_domains::Sizing_fit::shapes` (each rectangle's aspect, beyond the paper)}
 ///     \cgalParamType{`Quad_domains::Sizing_fit`}
-///     \cgalParamDefault{`Quad_domains::Sizing_fit::shapes`}
+///     \cgalParamDefault{`Quad_domains::Sizing_fit::lengths`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{snapping_distance}
 ///     \cgalParamDescription{with `feature_handling` `snap` or `freeze` and creases in
@@ -224,7 +224,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
     }
     interval = Quad_domains::scale_interval_for_edge_length(length);
   }
-  const Quad_domains::Sizing_fit fit = choose_parameter(get_parameter(np, Quad_domains::internal_np::sizing_fit), Quad_domains::Sizing_fit::shapes);
+  const Quad_domains::Sizing_fit fit = choose_parameter(get_parameter(np, Quad_domains::internal_np::sizing_fit), Quad_domains::Sizing_fit::lengths);
   r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
                                             interval.first, interval.second, 1001, fit);
   const auto t3 = Clock::now();

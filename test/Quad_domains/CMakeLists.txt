@@ -22,6 +22,11 @@ quad_domains_test(test_corridors test_corridors.cpp)
 target_compile_options(test_corridors PRIVATE $<$<CONFIG:Debug>:-O2>)
 quad_domains_test(test_domain test_domain.cpp)
 target_compile_options(test_domain PRIVATE $<$<CONFIG:Debug>:-O2>)
+# The shared corpus below 10,000 faces, through Sec. 4 on its own layouts: Release only (the same
+# code runs in Debug on the shared meshes of test_domain).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  quad_domains_test(test_corpus test_corpus.cpp)
+endif()
 quad_domains_test(test_smoothing test_smoothing.cpp)
 target_compile_options(test_smoothing PRIVATE $<$<CONFIG:Debug>:-O2>)
 

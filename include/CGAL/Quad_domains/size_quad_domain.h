@@ -2,8 +2,8 @@
 // be equal, fitted by least squares to measured lengths, then scaled by w and rounded to
 // integers of at least 1, w chosen in an interval to make the rounding error least. The paper
 // fits each class to the mean of its sides; where a class ties lengths far apart (artist
-// meshes: a hundredfold), that mean stretches every short rectangle of the class, so the
-// default fits the rectangles' shapes instead (beyond the paper, Sizing_fit::shapes).
+// meshes: a hundredfold), that mean stretches every short rectangle of the class;
+// Sizing_fit::shapes (beyond the paper) fits the rectangles' shapes instead.
 #ifndef CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_SIZE_QUAD_DOMAIN_H
 
@@ -40,7 +40,9 @@ enum class Sizing_fit {
   /// and, with weight `shape_fit_size_weight`, x_u + x_v = log(W H), each weighted by W H;
   /// least squares, then all lengths scaled so that the rectangles' total area is the measured
   /// one. A rectangle then keeps its aspect even where its classes tie lengths far apart, and
-  /// the density follows its area instead; the remesh's quads are squarer.
+  /// the density follows its area instead: the remesh's quads are squarer, but a thin
+  /// rectangle along a curved strip (a fillet) gets fewer of them across, and the remesh cuts
+  /// the curve more.
   shapes
 };
 
@@ -54,7 +56,7 @@ constexpr double shape_fit_size_weight = 0.03;
 /// What sizing chose (Sec. 4.6).
 struct Domain_sizing
 {
-  Sizing_fit fit = Sizing_fit::shapes; ///< how the class lengths were fitted
+  Sizing_fit fit = Sizing_fit::lengths; ///< how the class lengths were fitted
   double scale = 0;                 ///< w: integer size = round(w * length)
   double rounding_error = 0;        ///< mean over sides of ((size - w * length) / (w * length))^2
   std::vector<double> class_lengths; ///< the fitted length of each side class (`Sizing_fit`)
@@ -129,7 +131,7 @@ inline std::vector<double> shape_fitted_class_lengths(const Quad_domain& domain,
 /// with w among `samples` evenly spaced values of [w_min, w_max] giving the least mean squared
 /// relative rounding error (the smallest such w on ties). Sets the sizes of `domain`.
 inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<double>& side_lengths, double w_min,
-                                      double w_max, std::size_t samples = 1001, Sizing_fit fit = Sizing_fit::shapes)
+                                      double w_max, std::size_t samples = 1001, Sizing_fit fit = Sizing_fit::lengths)
 {
   if(!(w_min > 0) || !(w_max >= w_min) || !std::isfinite(w_max))
     throw std::invalid_argument("the interval of scales must satisfy 0 < w_min <= w_max < infinity");

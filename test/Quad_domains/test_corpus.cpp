@@ -1,0 +1,138 @@
+// Sec. 4 on every closed and open mesh of ../shared/data/quad and ../shared/data/wild below
+// 10,000 faces (the larger ones are in benchmark_corpus): their own layouts (max_moves 0, so
+// that the parametrization and remesh are judged apart from the simplification) at the default
+// edge length and at half of it. Every invariant of the remesh re-derived (remesh_checks.h), no
+// stage failing, and issue 16's bounds: no 3D bow tie and no quad folded in the parameter domain,
+// the mean angle deviation at most max(10, input's + 1) degrees, the mean edge ratio at least
+// min(0.60, input's - 0.05), and the distance between remesh and input both ways at most 0.5 %
+// of the diagonal in RMS and 2 % at the maximum.
+#include "remesh_checks.h"
+#include "test_support.h"
+
+#include <CGAL/Quad_domains/measure_surface_distance.h>
+#include <CGAL/Quad_domains/read_quad_mesh.h>
+
+#include <filesystem>
+#include <optional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace quad_domains_test;
+
+std::vector<std::string> corpus_files()
+{
+  std::vector<std::string> names;
+  const std::filesystem::path data(QUAD_DOMAINS_DATA_DIR);
+  for(const char* folder : {"quad", "wild"}) {
+    if(!std::filesystem::is_directory(data / folder)) continue;
+    for(const auto& file : sorted_files((data / folder).string())) {
+      const std::string ext = file.extension().string();
+      if(ext == ".obj" || ext == ".off" || ext == ".ply") names.push_back(std::string(folder) + "/" + file.filename().string());
+    }
+  }
+  if(names.empty()) names.push_back(""); // one test, which skips (or fails in CI)
+  return names;
+}
+
+// Where a bound of issue 16 does not hold yet, and which (measured at the default fit,
+// Sizing_fit::lengths): "bow" 3D bow ties, "domain" quads folded in the parameter domain,
+// "angle", "ratio", "distance" (the maximum), "unlaid" triangles left by the smoothing. Their
+// figures are printed, and every other check still holds. On the QuadriFlow meshes every
+// patch of the input's own layout is one quad, so the remesh is the input vertex for vertex
+// and keeps the input's bow ties (bimba_qf10000 has 2); on the artist meshes a side class ties
+// lengths up to 250 times apart, which the paper's sizing cannot square (Sizing_fit::shapes
+// does better there, at a cost on curved strips: see the manual).
+const std::map<std::string, std::string> open_bounds = {
+    {"wild/bimba_qf10000_quad.obj", "bow"},
+    {"wild/canary_quad.obj", "bow domain angle"},
+    {"wild/capybara_quad.obj", "bow angle ratio"},
+    {"wild/cheburashka_qf1500_quad.obj", "bow"},
+    {"wild/cheburashka_qf3000_quad.obj", "bow"},
+    {"wild/donkey_quad.obj", "angle"},
+    {"wild/elephant_quad.obj", "unlaid angle"},
+    {"wild/fandisk_quadwild_quad.obj", "bow"},
+    {"wild/homer_qf1500_quad.obj", "bow"},
+    {"wild/homer_qf3000_quad.obj", "bow"},
+    {"wild/horse03b_quad.obj", "distance"},
+    {"wild/joint_qf10000_quad.obj", "bow"},
+    {"wild/llama_quad.obj", "angle"},
+    {"wild/monkey_quad.obj", "bow angle"},
+    {"wild/otter_quad.obj", "bow ratio"},
+    {"wild/pheasant_quad.obj", "unlaid bow angle"},
+    {"wild/scorpion_quad.obj", "unlaid bow domain angle"},
+    {"wild/serval_quad.obj", "bow angle ratio"},
+    {"wild/tortoise_shell_quad.obj", "bow angle distance"},
+    {"wild/vietnamese_pig_quad.obj", "bow angle distance"},
+    {"wild/wallaby_quad.obj", "bow domain angle ratio"},
+};
+
+bool is_open(const std::string& mesh, const std::string& bound)
+{
+  const auto it = open_bounds.find(mesh);
+  if(it == open_bounds.end()) return false;
+  std::istringstream words(it->second);
+  for(std::string w; words >> w;)
+    if(w == bound) return true;
+  return false;
+}
+
+class Corpus_mesh : public ::testing::TestWithParam<std::string>
+{};
+
+TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  const std::string file = (std::filesystem::path(QUAD_DOMAINS_DATA_DIR) / GetParam()).string();
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(file, m).has_errors()) << file;
+  if(m.number_of_faces() >= 10000) GTEST_SKIP() << GetParam() << ": 10,000 faces or more, measured by benchmark_corpus";
+  const double diagonal = bbox_diagonal(m);
+  for(double edge_factor : {1.0, 0.5}) {
+    const std::string name = GetParam() + (edge_factor == 1.0 ? "" : ", half the edge length");
+    SCOPED_TRACE(name);
+    std::vector<QD::Domain_point> points;
+    std::optional<QD::Quad_domain_result<Mesh>> result;
+    ASSERT_NO_THROW(result.emplace(run_pipeline(m, edge_factor, points, nullptr, QD::Feature_handling::snap, 0)));
+    const QD::Quad_domain_result<Mesh>& r = *result;
+    ASSERT_TRUE(r.has_domain) << r.domain_error;
+    EXPECT_EQ(r.after.patches, r.before.patches);
+    const Remesh_check c = expect_valid_result(name, m, r, points, is_open(GetParam(), "unlaid"));
+    const QD::Surface_distance to = QD::surface_distance(m, r.remesh), from = QD::surface_distance(r.remesh, m);
+    const QD::Quad_mesh_quality &q = c.quality, &in = c.input;
+    std::cout << name << ": bow ties " << q.bow_ties << " (input " << in.bow_ties << "), folded in the domain "
+              << r.remeshing.folded_in_domain << ", fallbacks " << r.parametrization.fallback_rectangles.size()
+              << "; distance input to remesh RMS " << 100 * to.rms / diagonal << " %, max " << 100 * to.max / diagonal
+              << " %; remesh to input RMS " << 100 * from.rms / diagonal << " %, max " << 100 * from.max / diagonal << " %\n";
+    const std::string& mesh = GetParam();
+    if(!is_open(mesh, "bow")) {
+      EXPECT_EQ(q.bow_ties, 0u);
+    }
+    if(!is_open(mesh, "domain")) {
+      EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
+    }
+    if(!is_open(mesh, "angle")) {
+      EXPECT_LE(q.angle_deviation_deg, (std::max)(10.0, in.angle_deviation_deg + 1));
+    }
+    if(!is_open(mesh, "ratio")) {
+      EXPECT_GE(q.edge_ratio, (std::min)(0.60, in.edge_ratio - 0.05));
+    }
+    EXPECT_LE((std::max)(to.rms, from.rms), 0.005 * diagonal);
+    if(!is_open(mesh, "distance")) {
+      EXPECT_LE((std::max)(to.max, from.max), 0.02 * diagonal);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Corpus_mesh, ::testing::ValuesIn(corpus_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string s = info.param.empty() ? "no_shared_data" : info.param;
+                           for(char& ch : s)
+                             if(!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return s;
+                         });
+
+} // namespace
