@@ -99,7 +99,7 @@ std::vector<unsigned> sides_of_vertices(const Patch_mesh& pm, const std::array<t
 // Maps the triangulated patch `pm` onto the unit square, `corner[k]` to corner k, by mean value
 // coordinates; by Tutte's barycentric map when that folds or flattens a triangle (`fallback`
 // set), other than those with three corners on one side (`sides`), which are flat in any such
-// map. Both solve with a sparse LU factorization: CGAL's default iterative solver does not
+// map, or when a triangle of the patch has zero area in 3D. Both solve with a sparse LU factorization: CGAL's default iterative solver does not
 // always converge. Throws `std::runtime_error` with `what` and CGAL's reason when both fail.
 template <class Patch_mesh, class UV_map>
 void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::Vertex_index, 4>& corner,
@@ -125,8 +125,15 @@ void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::V
     }
     return true;
   };
-  SMP::Error_code status = SMP::parameterize(pm, SMP::Mean_value_coordinates_parameterizer_3<Patch_mesh, Border, Solver>(square), border, uvmap);
-  fallback = status != SMP::OK || !one_to_one();
+  // Mean value weights are undefined at a triangle of zero area (CGAL asserts on it).
+  bool degenerate = false;
+  for(auto f : pm.faces()) {
+    const auto h = pm.halfedge(f);
+    degenerate = degenerate || CGAL::collinear(pm.point(pm.source(h)), pm.point(pm.target(h)), pm.point(pm.target(pm.next(h))));
+  }
+  SMP::Error_code status = SMP::OK;
+  if(!degenerate) status = SMP::parameterize(pm, SMP::Mean_value_coordinates_parameterizer_3<Patch_mesh, Border, Solver>(square), border, uvmap);
+  fallback = degenerate || status != SMP::OK || !one_to_one();
   if(!fallback) return;
   status = SMP::parameterize(pm, SMP::Barycentric_mapping_parameterizer_3<Patch_mesh, Border, Solver>(square), border, uvmap);
   if(status != SMP::OK) throw std::runtime_error(what + ": " + parameterization_error(status));
