@@ -36,14 +36,16 @@ test: test-release test-debug
 # in Debug); any report fails the test that made it.
 SANITIZE_DIR := build/sanitize
 # The remesh at two densities of the six largest shared meshes (5k to 27k quads) takes 5 to 50
-# minutes each under the sanitizers, and is left out as in Debug.
-SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+# minutes each under the sanitizers, and is left out as in Debug; so is the installed package's
+# consumer, which checks packaging and is built and run in Release and Debug. At -O1, as the
+# sanitizers advise: assertions stay on, the tests run faster, builds take as long.
+SANITIZE_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -E '$(LARGE_REMESH_TESTS)'
+	  ctest --output-on-failure -j $(JOBS) -E '$(LARGE_REMESH_TESTS)|install_and_consume'
 
 # Prints every benchmark and writes the results tables of the documentation anew, measured on
 # this machine.

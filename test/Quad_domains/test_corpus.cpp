@@ -42,32 +42,26 @@ std::vector<std::string> corpus_files()
 // Sizing_fit::lengths): "bow" 3D bow ties, "domain" quads folded in the parameter domain,
 // "angle", "ratio", "distance" (the maximum), "unlaid" triangles left by the smoothing. Their
 // figures are printed, and every other check still holds. On the QuadriFlow meshes every
-// patch of the input's own layout is one quad, so the remesh is the input vertex for vertex
-// and keeps the input's bow ties (bimba_qf10000 has 2); on the artist meshes a side class ties
+// patch of the input's own layout is one quad, so the remesh samples the input's vertices, and
+// unfolds the input's bow ties (cheburashka_qf3000 has 8) by moving the crossings; the bow
+// ties left are on sharp folds of artist meshes. On the artist meshes a side class ties
 // lengths up to 250 times apart, which the paper's sizing cannot square (Sizing_fit::shapes
 // does better there, at a cost on curved strips: see the manual).
 const std::map<std::string, std::string> open_bounds = {
-    {"wild/bimba_qf10000_quad.obj", "bow"},
-    {"wild/canary_quad.obj", "bow domain angle"},
-    {"wild/capybara_quad.obj", "bow angle ratio"},
-    {"wild/cheburashka_qf1500_quad.obj", "bow"},
-    {"wild/cheburashka_qf3000_quad.obj", "bow"},
+    {"wild/canary_quad.obj", "bow angle"},
+    {"wild/capybara_quad.obj", "angle ratio"},
     {"wild/donkey_quad.obj", "angle"},
     {"wild/elephant_quad.obj", "unlaid angle"},
-    {"wild/fandisk_quadwild_quad.obj", "bow"},
-    {"wild/homer_qf1500_quad.obj", "bow"},
-    {"wild/homer_qf3000_quad.obj", "bow"},
     {"wild/horse03b_quad.obj", "distance"},
-    {"wild/joint_qf10000_quad.obj", "bow"},
     {"wild/llama_quad.obj", "angle"},
-    {"wild/monkey_quad.obj", "bow angle"},
-    {"wild/otter_quad.obj", "bow ratio"},
-    {"wild/pheasant_quad.obj", "unlaid bow angle"},
-    {"wild/scorpion_quad.obj", "unlaid bow domain angle"},
-    {"wild/serval_quad.obj", "bow angle ratio"},
+    {"wild/monkey_quad.obj", "angle"},
+    {"wild/otter_quad.obj", "ratio"},
+    {"wild/pheasant_quad.obj", "unlaid angle"},
+    {"wild/scorpion_quad.obj", "unlaid bow angle"},
+    {"wild/serval_quad.obj", "angle"},
     {"wild/tortoise_shell_quad.obj", "bow angle distance"},
-    {"wild/vietnamese_pig_quad.obj", "bow angle distance"},
-    {"wild/wallaby_quad.obj", "bow domain angle ratio"},
+    {"wild/vietnamese_pig_quad.obj", "angle distance"},
+    {"wild/wallaby_quad.obj", "angle ratio"},
 };
 
 bool is_open(const std::string& mesh, const std::string& bound)

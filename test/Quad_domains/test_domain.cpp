@@ -769,6 +769,47 @@ TEST(Remesh, UnfoldingMovesSamplesOnTheSurface)
   EXPECT_LT(farthest, 1e-9 * mean_edge_length(m));
 }
 
+// A quad bent over both diagonals (a saddle pulled up at two opposite corners) has all its
+// corners turned along its normal, yet is a bow tie: the unfolding's margin sees it.
+TEST(Remesh, TheFoldMarginSeesBowTiesThatTurnWell)
+{
+  const std::array<K::Point_3, 4> saddle{{{1, 0, 0}, {0, 1, 2}, {-1, 0, 0}, {0, -1, 2}}};
+  EXPECT_TRUE(QD::internal::is_bow_tie(saddle));
+  EXPECT_GT(QD::internal::quad_corner_turn(saddle), 0);
+  EXPECT_LE(QD::internal::quad_fold_margin(saddle), 0);
+  const std::array<K::Point_3, 4> square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
+  EXPECT_DOUBLE_EQ(QD::internal::quad_fold_margin(square), 1);
+}
+
+// On a fully crossed QuadriFlow mesh, the input's own layout has one quad per patch: every
+// sample of the remesh is a corner, and the input's bow ties come back unless the crossings
+// move. They do, and fold nothing in the domain.
+TEST(Remesh, UnfoldingUntiesTheInputsBowTiesAtCrossings)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  const std::string file = (std::filesystem::path(dir) / ".." / "wild" / "cheburashka_qf1500_quad.obj").string();
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(file, m).has_errors()) << file;
+  const auto at_integers = CGAL::simplify_quad_domain(m, QD::parameters::max_moves(0).unfold_quads(false));
+  const auto unfolded = CGAL::simplify_quad_domain(m, QD::parameters::max_moves(0));
+  ASSERT_TRUE(at_integers.has_domain && unfolded.has_domain);
+  EXPECT_GT(QD::measure_quad_mesh(m).bow_ties, 0u);
+  EXPECT_GT(at_integers.remesh_quality.bow_ties, 0u);
+  EXPECT_EQ(unfolded.remesh_quality.bow_ties, 0u);
+  EXPECT_EQ(unfolded.remeshing.folded_in_domain, 0u);
+  // Only crossings can move where every sample is a corner.
+  std::size_t moved_crossings = 0;
+  for(std::size_t n = 0; n < unfolded.simplified_graph.number_of_nodes(); ++n) {
+    const auto v = Mesh::Vertex_index(Mesh::size_type(n)); // the remesh's vertices start with one per node
+    if(at_integers.remesh.point(v) == unfolded.remesh.point(v)) continue;
+    EXPECT_EQ(unfolded.simplified_graph.node(n).kind, QD::Node_kind::crossing);
+    ++moved_crossings;
+  }
+  EXPECT_GT(moved_crossings, 0u);
+  std::cout << "cheburashka_qf1500: " << at_integers.remesh_quality.bow_ties << " bow ties at integer points, "
+            << unfolded.remesh_quality.bow_ties << " after moving " << moved_crossings << " crossings\n";
+}
+
 TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
 {
   const auto dir = fresh_dir("remesh_tool");

@@ -54,6 +54,21 @@ bool is_bow_tie(const std::array<Point, 4>& p)
   return folds(0) && folds(1);
 }
 
+// How far the quad p[0..3] is from folding by either definition: the least of its corner turn
+// (quad_corner_turn()) and the cosine between the normals of its flatter diagonal split. Not
+// positive: folded, a bow tie, or degenerate.
+template <class Point>
+double quad_fold_margin(const std::array<Point, 4>& p)
+{
+  auto split_cosine = [&p](int a) { // the split along the diagonal from p[a] to p[a + 2]
+    const auto n1 = CGAL::cross_product(p[(a + 1) % 4] - p[a], p[(a + 2) % 4] - p[a]);
+    const auto n2 = CGAL::cross_product(p[(a + 2) % 4] - p[a], p[(a + 3) % 4] - p[a]);
+    const double lengths = std::sqrt(CGAL::to_double(n1.squared_length()) * CGAL::to_double(n2.squared_length()));
+    return lengths > 0 ? CGAL::to_double(n1 * n2) / lengths : -1.0;
+  };
+  return (std::min)(quad_corner_turn(p), (std::max)(split_cosine(0), split_cosine(1)));
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef

@@ -3,7 +3,8 @@
 // made once for both rectangles and those at a corner once at the node, so the remesh is
 // watertight and pure quad, and its irregular vertices are the domain's corners of valence
 // other than 4. Samples of folded quads are then moved a little, on the surface, until the
-// quads unfold. Samples on an unglued side (the mesh's boundary) interpolate the boundary
+// quads unfold (those at crossings of two separatrices too; singular corners stay where they
+// are). Samples on an unglued side (the mesh's boundary) interpolate the boundary
 // vertices along it and never move, so the remesh's boundary lies on the input's.
 #ifndef CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
 #define CGAL_QUAD_DOMAINS_REMESH_QUAD_DOMAIN_H
@@ -33,7 +34,8 @@ namespace Quad_domains {
 struct Remesh_statistics
 {
   /// Samples moved off their integer point (within 0.45 units of it along u and v, maybe
-  /// across a glued side; never those at corners or on unglued sides) to unfold the quads around them.
+  /// across a glued side; never those on unglued sides, and at a corner only a crossing of two
+  /// separatrices inside the surface, on no crease) to unfold the quads around them.
   std::size_t moved_samples = 0;
   /// Quads whose four samples, in the chart of the quad's rectangle (across a glued side for a
   /// sample made from the rectangle there), are not a counter-clockwise convex quadrilateral:
@@ -44,8 +46,8 @@ struct Remesh_statistics
 namespace internal {
 
 // A sample of the remesh: the integer point of a rectangle it was made at, and how far it has
-// moved from there (which may take it across a side). Samples at corners and on the boundary
-// stay there.
+// moved from there (which may take it across a side). Samples on the boundary and at the
+// corners that are not crossings stay there.
 struct Sample_site
 {
   std::size_t rectangle = 0;
@@ -71,14 +73,35 @@ inline std::array<double, 2> sample_in_rectangle(const Quad_domain& domain, cons
                                                  const std::array<double, 2>& at)
 {
   if(s.fixed || (s.rectangle == r && s.i == at[0] && s.j == at[1])) return {{at[0] + (s.fixed ? 0 : s.du), at[1] + (s.fixed ? 0 : s.dv)}};
+  auto lands_on_at = [&](const std::array<double, 2>& q) { return std::abs(q[0] - at[0]) + std::abs(q[1] - at[1]) < 1e-6; };
+  // Across one side (a sample of a side or a corner of r), or two (a corner sample made from
+  // the rectangle diagonally across its node).
   for(unsigned k = 0; k < 4; ++k) {
     const Domain_side side{s.rectangle, k};
-    if(!domain.is_glued(side) || domain.glued(side).rectangle != r) continue;
-    const std::array<double, 2> q = domain.across(side, s.i, s.j);
-    if(std::abs(q[0] - at[0]) + std::abs(q[1] - at[1]) > 1e-6) continue;
-    return domain.across(side, s.i + s.du, s.j + s.dv);
+    if(!domain.is_glued(side)) continue;
+    const Domain_side next = domain.glued(side);
+    if(next.rectangle == r && lands_on_at(domain.across(side, s.i, s.j))) return domain.across(side, s.i + s.du, s.j + s.dv);
+    for(unsigned l = 0; l < 4; ++l) {
+      const Domain_side second{next.rectangle, l};
+      if(l == next.side || !domain.is_glued(second) || domain.glued(second).rectangle != r) continue;
+      const std::array<double, 2> q = domain.across(side, s.i, s.j);
+      if(!lands_on_at(domain.across(second, q[0], q[1]))) continue;
+      const std::array<double, 2> moved = domain.across(side, s.i + s.du, s.j + s.dv);
+      return domain.across(second, moved[0], moved[1]);
+    }
   }
   return at; // not reached for samples of a side or a corner of r
+}
+
+// Whether node `n` is a crossing of two separatrices inside the surface, on no crease, with four
+// rectangles around it: the remesh's vertex there may move off the integer point.
+template <class PolygonMesh>
+bool is_movable_node(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain, std::size_t n)
+{
+  if(graph.node(n).kind != Node_kind::crossing || domain.is_boundary_node(n) || domain.node_valence(n) != 4) return false;
+  for(std::size_t dart : graph.rotation(n))
+    if(graph.separatrix(graph.arc(dart / 2).separatrix).on_crease) return false;
+  return true;
 }
 
 // Whether the samples of `cell` make a counter-clockwise convex quadrilateral in the chart of
@@ -98,14 +121,17 @@ inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& ce
 
 // Moves samples of folded quads within 0.45 units of their integer point (across a side if
 // need be), on the surface as the parametrization places them, so that the quads around them
-// unfold. Each such sample in turn goes to the best position of a grid over its reach, then of
-// finer steps around that: the fewest folded quads around it, then the widest least corner turn
-// (measure_quad_mesh()'s fold test), if that is better than where it is. The samples tried are
+// unfold: folded quads by measure_quad_mesh()'s two tests, a corner turned against the quad's
+// normal and a bow tie. Each such sample in turn goes to the best position of a grid over its
+// reach, then of finer steps around that: the fewest folded quads around it (in 3D, and in the
+// domain: is_convex_in_domain()), then the widest least margin (quad_fold_margin()), if that is
+// better than where it is. The samples tried are
 // those of folded quads, then also those of up to two rings of quads around them when no move
 // helps. Returns the number of samples moved.
 template <class Remesh, class Hit, class SurfacePoint>
-std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator, std::vector<Sample_site>& site,
-                         std::vector<Hit>& hit, const SurfacePoint& surface_point)
+std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator,
+                         const std::vector<Remesh_cell>& cells, std::vector<Sample_site>& site, std::vector<Hit>& hit,
+                         const SurfacePoint& surface_point)
 {
   typedef typename Remesh::Vertex_index Vertex;
   typedef typename Remesh::Face_index Face;
@@ -114,15 +140,15 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
     std::array<Point, 4> p;
     std::size_t n = 0;
     for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[n++ % 4] = mesh.point(v);
-    return quad_corner_turn(p);
+    return quad_fold_margin(p);
   };
-  // Fewer folded quads around v, then a wider least turn.
+  // Fewer folded quads around v, in 3D or in the domain, then a wider least margin.
   auto around = [&](Vertex v) {
     std::pair<std::size_t, double> s{0, 1};
     for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
       if(f == Remesh::null_face()) continue;
       const double t = turn(f);
-      s.first += t > 0 ? 0 : 1;
+      s.first += (t > 0 ? 0 : 1) + (is_convex_in_domain(domain, cells[std::size_t(f)], site) ? 0 : 1);
       s.second = (std::min)(s.second, t);
     }
     return s;
@@ -138,7 +164,7 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
   for(int sweep = 0; sweep < 50; ++sweep) {
     std::vector<Face> folded;
     for(Face f : mesh.faces())
-      if(!(turn(f) > 0)) folded.push_back(f);
+      if(!(turn(f) > 0) || !is_convex_in_domain(domain, cells[std::size_t(f)], site)) folded.push_back(f);
     if(folded.empty()) break;
     // The samples to try: those of the folded quads, widened by `ring` rings of quads.
     std::vector<char> tried(mesh.number_of_vertices(), 0);
@@ -178,7 +204,10 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
         const Hit h = locator.locate(p.rectangle, p.u, p.v);
         if(!h.found || h.depth < -1e-9) return; // only inside the parametrized surface
         mesh.point(v) = surface_point(h);
+        const Sample_site kept = s;
+        s = x;
         const auto score = around(v);
+        s = kept;
         if(better(score, best)) {
           best = score;
           best_site = x;
@@ -367,6 +396,10 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
         site[v] = internal::Sample_site{r, double(i), double(j), 0, 0, (i == 0 || i == w) && (j == 0 || j == h)};
       }
   }
+  // A crossing of two separatrices inside the surface may move like the samples of sides: its
+  // four rectangles make a flat chart around it, and it is no corner of the mesh or of a crease.
+  for(std::size_t n = 0; n < graph.number_of_nodes(); ++n)
+    site[std::size_t(node_vertex[n])].fixed = !internal::is_movable_node(graph, domain, n);
   internal::place_boundary_samples(graph, vpm, domain, parametrization, sample, hit, site);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const long h = long(domain.rectangle(r).size[1]);
@@ -406,7 +439,7 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
   }
   Remesh_statistics statistics;
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::unfold_quads), true))
-    statistics.moved_samples = internal::unfold_quads(out, domain, locator, site, hit, surface_point);
+    statistics.moved_samples = internal::unfold_quads(out, domain, locator, cells, site, hit, surface_point);
   for(auto f : out.faces())
     statistics.folded_in_domain += internal::is_convex_in_domain(domain, cells[std::size_t(f)], site) ? 0 : 1;
   remesh = std::move(out);
