@@ -240,8 +240,13 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
         interval.first, interval.second, 1001, fit);
     for(Quad_domains::Domain_point& p : r.parametrization.vertex_points) {
       if(p.rectangle == Quad_domains::Quad_domain::none) continue;
-      p.u *= double(r.domain.rectangle(p.rectangle).size[0]) / double(old_size[p.rectangle][0]);
-      p.v *= double(r.domain.rectangle(p.rectangle).size[1]) / double(old_size[p.rectangle][1]);
+      // A point on a side (within the domain's tolerance, relative to the rectangle's size)
+      // goes exactly onto it first, so that it stays there when the rectangle shrinks.
+      const auto& old = old_size[p.rectangle];
+      const double eps = 1e-9 * (1 + double((std::max)(old[0], old[1])));
+      auto onto_side = [eps](double x, double size) { return std::abs(x) <= eps ? 0.0 : std::abs(x - size) <= eps ? size : x; };
+      p.u = onto_side(p.u, double(old[0])) * double(r.domain.rectangle(p.rectangle).size[0]) / double(old[0]);
+      p.v = onto_side(p.v, double(old[1])) * double(r.domain.rectangle(p.rectangle).size[1]) / double(old[1]);
     }
   }
   const Quad_domains::Smoothing_statistics first = r.smoothing;

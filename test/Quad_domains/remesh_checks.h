@@ -150,9 +150,8 @@ inline QD::Quad_domain_result<Mesh> run_pipeline(const Mesh& m, double edge_fact
 }
 
 // Every invariant of the pipeline's result `r` on `m`, with `points` its vertex_domain_point_map.
-// `unlaid_open`: a known defect, triangles left laid in no interpolation domain by the smoothing.
 inline Remesh_check expect_valid_result(const std::string& name, const Mesh& m, const QD::Quad_domain_result<Mesh>& r,
-                                        const std::vector<QD::Domain_point>& points, bool unlaid_open = false)
+                                        const std::vector<QD::Domain_point>& points)
 {
   SCOPED_TRACE(name);
   Remesh_check c;
@@ -216,9 +215,7 @@ inline Remesh_check expect_valid_result(const std::string& name, const Mesh& m, 
   for(std::size_t i = 1; i < sm.energy.size(); ++i) EXPECT_LE(sm.energy[i], sm.energy[i - 1]) << "pass " << i;
   EXPECT_EQ(sm.flipped_before, 0u);
   EXPECT_EQ(sm.flipped_after, 0u);
-  if(!unlaid_open) {
-    EXPECT_EQ(sm.unlaid, 0u);
-  }
+  EXPECT_EQ(sm.unlaid, 0u);
   std::cout << name << ": smoothing " << sm.energy.front() << " -> " << sm.energy.back() << " in " << sm.partition.size()
             << " passes, folded triangles " << sm.flipped_before << " -> " << sm.flipped_after << ", "
             << sm.moved_to_other_rectangle << " vertices moved to another rectangle\n";

@@ -40,7 +40,7 @@ std::vector<std::string> corpus_files()
 
 // Where a bound of issue 16 does not hold yet, and which (measured at the default fit,
 // Sizing_fit::lengths): "bow" 3D bow ties, "domain" quads folded in the parameter domain,
-// "angle", "ratio", "distance" (the maximum), "unlaid" triangles left by the smoothing. Their
+// "angle", "ratio", "distance" (the maximum). Their
 // figures are printed, and every other check still holds. On the QuadriFlow meshes every
 // patch of the input's own layout is one quad, so the remesh samples the input's vertices, and
 // unfolds the input's bow ties (cheburashka_qf3000 has 8) by moving the crossings; the bow
@@ -51,13 +51,13 @@ const std::map<std::string, std::string> open_bounds = {
     {"wild/canary_quad.obj", "bow angle"},
     {"wild/capybara_quad.obj", "angle ratio"},
     {"wild/donkey_quad.obj", "angle"},
-    {"wild/elephant_quad.obj", "unlaid angle"},
+    {"wild/elephant_quad.obj", "angle"},
     {"wild/horse03b_quad.obj", "distance"},
     {"wild/llama_quad.obj", "angle"},
     {"wild/monkey_quad.obj", "angle"},
     {"wild/otter_quad.obj", "ratio"},
-    {"wild/pheasant_quad.obj", "unlaid angle"},
-    {"wild/scorpion_quad.obj", "unlaid bow angle"},
+    {"wild/pheasant_quad.obj", "angle"},
+    {"wild/scorpion_quad.obj", "bow angle"},
     {"wild/serval_quad.obj", "angle"},
     {"wild/tortoise_shell_quad.obj", "bow angle distance"},
     {"wild/vietnamese_pig_quad.obj", "angle distance"},
@@ -94,7 +94,7 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
     const QD::Quad_domain_result<Mesh>& r = *result;
     ASSERT_TRUE(r.has_domain) << r.domain_error;
     EXPECT_EQ(r.after.patches, r.before.patches);
-    const Remesh_check c = expect_valid_result(name, m, r, points, is_open(GetParam(), "unlaid"));
+    const Remesh_check c = expect_valid_result(name, m, r, points);
     const QD::Surface_distance to = QD::surface_distance(m, r.remesh), from = QD::surface_distance(r.remesh, m);
     const QD::Quad_mesh_quality &q = c.quality, &in = c.input;
     std::cout << name << ": bow ties " << q.bow_ties << " (input " << in.bow_ties << "), folded in the domain "
