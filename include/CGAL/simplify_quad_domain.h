@@ -243,7 +243,7 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
       // A point on a side (within the domain's tolerance, relative to the rectangle's size)
       // goes exactly onto it first, so that it stays there when the rectangle shrinks.
       const auto& old = old_size[p.rectangle];
-      const double eps = 1e-9 * (1 + double((std::max)(old[0], old[1])));
+      const double eps = Quad_domains::Quad_domain::side_tolerance(old);
       auto onto_side = [eps](double x, double size) { return std::abs(x) <= eps ? 0.0 : std::abs(x - size) <= eps ? size : x; };
       p.u = onto_side(p.u, double(old[0])) * double(r.domain.rectangle(p.rectangle).size[0]) / double(old[0]);
       p.v = onto_side(p.v, double(old[1])) * double(r.domain.rectangle(p.rectangle).size[1]) / double(old[1]);

@@ -335,7 +335,7 @@ public:
     const std::size_t r = p[0].rectangle;
     if(p[1].rectangle == r && p[2].rectangle == r && simple_[r]) {
       const auto& size = domain_->rectangle(r).size;
-      const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
+      const double eps = Quad_domain::side_tolerance(size);
       bool inside = true;
       for(const Domain_point& q : p)
         inside = inside && q.u > eps && q.v > eps && q.u < double(size[0]) - eps && q.v < double(size[1]) - eps;
@@ -401,7 +401,7 @@ public:
     for(std::size_t i = 0; i < all.size() && all.size() <= 4 * d.number_of_rectangles(); ++i) {
       const Domain_point q = all[i];
       const auto& size = d.rectangle(q.rectangle).size;
-      const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
+      const double eps = Quad_domain::side_tolerance(size);
       for(unsigned k = 0; k < 4; ++k) {
         if(std::abs(Interpolation_domain::beyond(d, q.rectangle, k, {q.u, q.v})) > eps || !d.is_glued({q.rectangle, k})) continue;
         const std::array<double, 2> x = d.across({q.rectangle, k}, q.u, q.v);

@@ -66,6 +66,13 @@ public:
     std::array<std::size_t, 2> size{{0, 0}}; ///< integer width and height, 0 until sized
   };
 
+  /// How near a side of a rectangle of this `size` a point is on it: 1e-9 of the larger size
+  /// (plus 1e-9), so that it scales with the rectangle.
+  static double side_tolerance(const std::array<std::size_t, 2>& size)
+  {
+    return 1e-9 * (1 + double((std::max)(size[0], size[1])));
+  }
+
   /// The number of rectangles, one per patch of the graph.
   std::size_t number_of_rectangles() const { return rectangles_.size(); }
   /// Rectangle `r`, in [0, `number_of_rectangles()`).

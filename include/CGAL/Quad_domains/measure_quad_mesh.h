@@ -41,32 +41,32 @@ double quad_corner_turn(const std::array<Point, 4>& p)
   return turn;
 }
 
+// The cosine between the normals of the two triangles of the quad p[0..3] split along the
+// diagonal from p[a] to p[a + 2]; 0 when one of them is degenerate.
+template <class Point>
+double diagonal_split_cosine(const std::array<Point, 4>& p, int a)
+{
+  const auto n1 = CGAL::cross_product(p[(a + 1) % 4] - p[a], p[(a + 2) % 4] - p[a]);
+  const auto n2 = CGAL::cross_product(p[(a + 2) % 4] - p[a], p[(a + 3) % 4] - p[a]);
+  const double lengths = std::sqrt(CGAL::to_double(n1.squared_length()) * CGAL::to_double(n2.squared_length()));
+  return lengths > 0 ? CGAL::to_double(n1 * n2) / lengths : 0.0;
+}
+
 // Whether the quad p[0..3] is a bow tie in 3D: split along either diagonal, its two triangles'
 // normals are more than 90 degrees apart. (A reflex corner folds one split only.)
 template <class Point>
 bool is_bow_tie(const std::array<Point, 4>& p)
 {
-  auto folds = [&p](int a) { // the split along the diagonal from p[a] to p[a + 2]
-    const auto n1 = CGAL::cross_product(p[(a + 1) % 4] - p[a], p[(a + 2) % 4] - p[a]);
-    const auto n2 = CGAL::cross_product(p[(a + 2) % 4] - p[a], p[(a + 3) % 4] - p[a]);
-    return CGAL::to_double(n1 * n2) < 0;
-  };
-  return folds(0) && folds(1);
+  return diagonal_split_cosine(p, 0) < 0 && diagonal_split_cosine(p, 1) < 0;
 }
 
 // How far the quad p[0..3] is from folding by either definition: the least of its corner turn
-// (quad_corner_turn()) and the cosine between the normals of its flatter diagonal split. Not
-// positive: folded, a bow tie, or degenerate.
+// (quad_corner_turn()) and the cosine of its flatter diagonal split. Not positive: folded, a bow
+// tie, or degenerate.
 template <class Point>
 double quad_fold_margin(const std::array<Point, 4>& p)
 {
-  auto split_cosine = [&p](int a) { // the split along the diagonal from p[a] to p[a + 2]
-    const auto n1 = CGAL::cross_product(p[(a + 1) % 4] - p[a], p[(a + 2) % 4] - p[a]);
-    const auto n2 = CGAL::cross_product(p[(a + 2) % 4] - p[a], p[(a + 3) % 4] - p[a]);
-    const double lengths = std::sqrt(CGAL::to_double(n1.squared_length()) * CGAL::to_double(n2.squared_length()));
-    return lengths > 0 ? CGAL::to_double(n1 * n2) / lengths : -1.0;
-  };
-  return (std::min)(quad_corner_turn(p), (std::max)(split_cosine(0), split_cosine(1)));
+  return (std::min)(quad_corner_turn(p), (std::max)(diagonal_split_cosine(p, 0), diagonal_split_cosine(p, 1)));
 }
 
 } // namespace internal

@@ -80,11 +80,11 @@ inline std::array<double, 2> sample_in_rectangle(const Quad_domain& domain, cons
     const Domain_side side{s.rectangle, k};
     if(!domain.is_glued(side)) continue;
     const Domain_side next = domain.glued(side);
-    if(next.rectangle == r && lands_on_at(domain.across(side, s.i, s.j))) return domain.across(side, s.i + s.du, s.j + s.dv);
+    const std::array<double, 2> q = domain.across(side, s.i, s.j);
+    if(next.rectangle == r && lands_on_at(q)) return domain.across(side, s.i + s.du, s.j + s.dv);
     for(unsigned l = 0; l < 4; ++l) {
       const Domain_side second{next.rectangle, l};
       if(l == next.side || !domain.is_glued(second) || domain.glued(second).rectangle != r) continue;
-      const std::array<double, 2> q = domain.across(side, s.i, s.j);
       if(!lands_on_at(domain.across(second, q[0], q[1]))) continue;
       const std::array<double, 2> moved = domain.across(side, s.i + s.du, s.j + s.dv);
       return domain.across(second, moved[0], moved[1]);

@@ -689,7 +689,7 @@ private:
   bool on_border(const Domain_point& p) const
   {
     const auto& size = m_domain.rectangle(p.rectangle).size;
-    const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
+    const double eps = Quad_domain::side_tolerance(size);
     return !(p.u > eps && p.v > eps && p.u < double(size[0]) - eps && p.v < double(size[1]) - eps);
   }
 
@@ -697,7 +697,7 @@ private:
   bool off_domain(const Domain_point& p) const
   {
     const auto& size = m_domain.rectangle(p.rectangle).size;
-    const double eps = 1e-9 * (1 + double((std::max)(size[0], size[1])));
+    const double eps = Quad_domain::side_tolerance(size);
     return p.u < -eps || p.v < -eps || p.u > double(size[0]) + eps || p.v > double(size[1]) + eps;
   }
 
