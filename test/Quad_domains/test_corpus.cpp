@@ -48,7 +48,7 @@ std::vector<std::string> corpus_files()
 // lengths up to 250 times apart, which the paper's sizing cannot square (Sizing_fit::shapes
 // does better there, at a cost on curved strips: see the manual).
 const std::map<std::string, std::string> open_bounds = {
-    {"wild/canary_quad.obj", "bow angle"},
+    {"wild/canary_quad.obj", "angle"},
     {"wild/capybara_quad.obj", "angle ratio"},
     {"wild/donkey_quad.obj", "angle"},
     {"wild/elephant_quad.obj", "angle"},
