@@ -608,6 +608,7 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
      << ", \"edge_ratio\": " << q.edge_ratio << ", \"folded_quads\": " << q.folded_quads << ", \"bow_ties\": " << q.bow_ties
      << ", \"input\": " << quality_json(r.input_quality)
      << ", \"fallback_rectangles\": " << r.parametrization.fallback_rectangles.size()
+     << ", \"grid_rectangles\": " << r.parametrization.grid_rectangles.size()
      << ", \"folded_in_domain\": " << r.remeshing.folded_in_domain << ", \"moved_samples\": " << r.remeshing.moved_samples << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
   return os.str();
 }
@@ -880,6 +881,8 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
   if(!r.parametrization.fallback_rectangles.empty())
     os << "  parametrization: " << r.parametrization.fallback_rectangles.size()
        << " rectangles mapped by Tutte's barycentric map (their mean value map folded)\n";
+  if(!r.parametrization.grid_rectangles.empty())
+    os << "  parametrization: every patch is a grid of the input's quads, each mapped by its grid\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";

@@ -169,6 +169,13 @@ struct Quad_domain_result
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1e-4}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{grid_patches}
+///     \cgalParamDescription{whether the patches are mapped by their grids of the input's quads when every
+///       patch is one, as on the input's own layout (`Quad_domains::parametrize_over_quad_domain()`);
+///       `false` maps every patch by mean value coordinates}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{unfold_quads}
 ///     \cgalParamDescription{whether the remesh moves samples off their integer points to unfold
 ///       quads (`Quad_domains::remesh_quad_domain()`)}
@@ -251,6 +258,13 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   }
   const Quad_domains::Smoothing_statistics first = r.smoothing;
   r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+  if(r.smoothing.flipped_after > first.flipped_after) {
+    // The rescale scaled two glued rectangles differently and folded a triangle across their
+    // side that the smoothing could not open: map afresh at the new sizes (the initial map
+    // folds none) and smooth that instead.
+    r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
+    r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+  }
   r.smoothing.flipped_before = first.flipped_before;
   r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle;
   if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {

@@ -43,24 +43,22 @@ std::vector<std::string> corpus_files()
 // "angle", "ratio", "distance" (the maximum). Their
 // figures are printed, and every other check still holds. On the QuadriFlow meshes every
 // patch of the input's own layout is one quad, so the remesh samples the input's vertices, and
-// unfolds the input's bow ties (cheburashka_qf3000 has 8) by moving the crossings; the bow
-// ties left are on sharp folds of artist meshes. On the artist meshes a side class ties
-// lengths up to 250 times apart, which the paper's sizing cannot square (Sizing_fit::shapes
-// does better there, at a cost on curved strips: see the manual).
+// unfolds the input's bow ties (cheburashka_qf3000 has 8) by moving the crossings. On the
+// artist meshes a side class ties lengths up to 250 times apart, which the paper's sizing
+// cannot square (Sizing_fit::shapes does better there, at a cost on curved strips: see the
+// manual), and the smoothing trades the grids' alignment for conformality. fandisk's remesh at
+// half the edge length has about the input's 764 quads (the sizing from the smoothed map
+// comes out coarse) and its largest distance is 2.2 %.
 const std::map<std::string, std::string> open_bounds = {
+    {"quad/fandisk_quad.off", "distance"},
     {"wild/canary_quad.obj", "angle"},
     {"wild/capybara_quad.obj", "angle ratio"},
-    {"wild/donkey_quad.obj", "angle"},
-    {"wild/elephant_quad.obj", "angle"},
     {"wild/horse03b_quad.obj", "distance"},
     {"wild/llama_quad.obj", "angle"},
     {"wild/monkey_quad.obj", "angle"},
     {"wild/otter_quad.obj", "ratio"},
     {"wild/pheasant_quad.obj", "angle"},
-    {"wild/scorpion_quad.obj", "bow angle"},
-    {"wild/serval_quad.obj", "angle"},
-    {"wild/tortoise_shell_quad.obj", "bow angle distance"},
-    {"wild/vietnamese_pig_quad.obj", "angle distance"},
+    {"wild/tortoise_shell_quad.obj", "angle"},
     {"wild/wallaby_quad.obj", "angle ratio"},
 };
 
@@ -99,6 +97,7 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
     const QD::Quad_mesh_quality &q = c.quality, &in = c.input;
     std::cout << name << ": bow ties " << q.bow_ties << " (input " << in.bow_ties << "), folded in the domain "
               << r.remeshing.folded_in_domain << ", fallbacks " << r.parametrization.fallback_rectangles.size()
+              << ", grid maps " << r.parametrization.grid_rectangles.size()
               << "; distance input to remesh RMS " << 100 * to.rms / diagonal << " %, max " << 100 * to.max / diagonal
               << " %; remesh to input RMS " << 100 * from.rms / diagonal << " %, max " << 100 * from.max / diagonal << " %\n";
     const std::string& mesh = GetParam();

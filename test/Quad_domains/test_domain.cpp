@@ -888,8 +888,10 @@ TEST(Parametrization, FallsBackToTutteWhereMeanValueCoordinatesFail)
   const Graph moved = QD::extract_separatrix_graph(m);
   QD::Quad_domain d = QD::make_quad_domain(moved);
   QD::size_quad_domain(d, QD::surface_side_lengths(d, moved), 1.0, 1.0);
-  const QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(moved, d);
+  // Every patch of this unsimplified layout is a grid: mapped by mean value coordinates here.
+  const QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(moved, d, QD::parameters::grid_patches(false));
   EXPECT_EQ(p.fallback_rectangles.size(), 1u);
+  EXPECT_TRUE(p.grid_rectangles.empty());
   const auto counts = laid_folded_and_flat(QD::Interpolation_domains(d), p);
   EXPECT_EQ(counts[0], 0u);
   EXPECT_EQ(counts[1], 0u);
@@ -913,13 +915,68 @@ TEST(Parametrization, WildMeshesThatFailedMapEveryPatch)
     const double l = mean_edge_length(m);
     QD::size_quad_domain(d, QD::surface_side_lengths(d, g), 1 / (1.1 * l), 1.1 / l);
     QD::Quad_domain_parametrization p;
-    ASSERT_NO_THROW(p = QD::parametrize_over_quad_domain(g, d));
+    // By mean value coordinates, not by the patches' grids.
+    ASSERT_NO_THROW(p = QD::parametrize_over_quad_domain(g, d, QD::parameters::grid_patches(false)));
     const auto counts = laid_folded_and_flat(QD::Interpolation_domains(d), p);
     EXPECT_EQ(counts[0], 0u);
     EXPECT_EQ(counts[1], 0u);
     EXPECT_EQ(counts[2], 0u);
     std::cout << name << ": " << d.number_of_rectangles() << " rectangles, " << p.fallback_rectangles.size()
               << " mapped by Tutte's map\n";
+  }
+}
+
+// On the input's own layout every patch is a grid of quads, mapped by its grid: sized by the
+// numbers of edges along the sides, every vertex lies on an integer point, so the remesh at the
+// integer points (no unfolding) is the input itself, vertex for vertex. A simplified layout has
+// patches with singular vertices inside, which are no grids: then no patch is mapped by its grid.
+TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* name : {"fandisk_quad.off", "drillhole_quad.off"}) {
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / name).string(), m).has_errors());
+    const Graph g = QD::extract_separatrix_graph(m);
+    QD::Quad_domain d = QD::make_quad_domain(g);
+    std::vector<double> edges(4 * d.number_of_rectangles());
+    for(std::size_t r = 0; r < d.number_of_rectangles(); ++r)
+      for(unsigned k = 0; k < 4; ++k) edges[4 * r + k] = double(g.arc(d.rectangle(r).darts[k] / 2).halfedges.size());
+    QD::size_quad_domain(d, edges, 1.0, 1.0);
+    const QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(g, d);
+    EXPECT_EQ(p.grid_rectangles.size(), d.number_of_rectangles());
+    EXPECT_TRUE(p.fallback_rectangles.empty());
+    std::size_t off_grid = 0;
+    for(const QD::Domain_point& q : p.vertex_points)
+      off_grid += std::abs(q.u - std::round(q.u)) > 1e-12 || std::abs(q.v - std::round(q.v)) > 1e-12 ? 1 : 0;
+    EXPECT_EQ(off_grid, 0u);
+    Mesh out;
+    QD::remesh_quad_domain(g, d, p, out, QD::parameters::unfold_quads(false));
+    EXPECT_EQ(out.number_of_faces(), m.number_of_faces());
+    EXPECT_EQ(out.number_of_vertices(), m.number_of_vertices());
+    std::set<std::array<double, 3>> input;
+    for(auto v : m.vertices()) input.insert({{m.point(v).x(), m.point(v).y(), m.point(v).z()}});
+    std::size_t moved = 0;
+    for(auto v : out.vertices()) {
+      const auto& x = out.point(v);
+      const auto it = input.lower_bound({{x.x() - 1e-9, -HUGE_VAL, -HUGE_VAL}});
+      bool found = false;
+      for(auto jt = it; jt != input.end() && (*jt)[0] <= x.x() + 1e-9 && !found; ++jt)
+        found = std::abs((*jt)[1] - x.y()) <= 1e-9 && std::abs((*jt)[2] - x.z()) <= 1e-9;
+      moved += found ? 0 : 1;
+    }
+    EXPECT_EQ(moved, 0u);
+    // Simplified, some patches hold singular vertices: all mapped by mean value coordinates.
+    Graph simplified = QD::extract_separatrix_graph(m);
+    QD::simplify_separatrix_graph(simplified, QD::parameters::max_moves(200));
+    QD::Quad_domain ds = QD::make_quad_domain(simplified);
+    const double l = mean_edge_length(m);
+    QD::size_quad_domain(ds, QD::surface_side_lengths(ds, simplified), 1 / (1.1 * l), 1.1 / l);
+    const QD::Quad_domain_parametrization ps = QD::parametrize_over_quad_domain(simplified, ds);
+    EXPECT_LT(ds.number_of_rectangles(), d.number_of_rectangles());
+    EXPECT_TRUE(ps.grid_rectangles.empty());
+    std::cout << name << ": " << d.number_of_rectangles() << " grids; simplified, " << ds.number_of_rectangles()
+              << " rectangles, by mean value coordinates\n";
   }
 }
 

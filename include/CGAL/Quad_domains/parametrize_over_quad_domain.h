@@ -28,6 +28,8 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -53,6 +55,9 @@ struct Quad_domain_parametrization
   std::vector<Domain_point> vertex_points;
   /// The rectangles whose mean value map folded a triangle, mapped by Tutte's barycentric map instead.
   std::vector<std::size_t> fallback_rectangles;
+  /// The rectangles mapped by their grid of the input's quads: all of them when every patch is
+  /// such a grid (the input's own layout), none otherwise.
+  std::vector<std::size_t> grid_rectangles;
 };
 
 namespace internal {
@@ -139,12 +144,58 @@ void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::V
   if(status != SMP::OK) throw std::runtime_error(what + ": " + parameterization_error(status));
 }
 
+// The patch of `rect` as a grid of the input's quads, when it is one (a patch with no singular
+// vertex inside, as every patch of an unsimplified layout is): per input vertex index its grid
+// point (i, j) over the counts of edges along sides 0 and 1, walking row by row from corner 0;
+// empty when the walk leaves the patch, meets a face twice, gives a vertex two points or does
+// not cover the patch.
+template <class PolygonMesh>
+std::unordered_map<std::size_t, std::array<std::size_t, 2>> grid_of_patch(const Separatrix_graph<PolygonMesh>& graph,
+                                                                          const Quad_domain::Rectangle& rect,
+                                                                          std::size_t patch_faces)
+{
+  const PolygonMesh& mesh = graph.mesh();
+  std::array<std::size_t, 4> count;
+  for(unsigned k = 0; k < 4; ++k) count[k] = graph.arc(rect.darts[k] / 2).halfedges.size();
+  std::unordered_map<std::size_t, std::array<std::size_t, 2>> grid;
+  if(count[0] != count[2] || count[1] != count[3] || count[0] * count[1] != patch_faces) return grid;
+  std::unordered_set<std::size_t> seen;
+  auto put = [&](typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, std::size_t i, std::size_t j) {
+    const auto inserted = grid.emplace(graph.indices()(v), std::array<std::size_t, 2>{{i, j}});
+    return inserted.second || inserted.first->second == std::array<std::size_t, 2>{{i, j}};
+  };
+  auto row = graph.dart_halfedge(rect.darts[0]);
+  for(std::size_t j = 0; j < count[1]; ++j) {
+    auto h = row;
+    for(std::size_t i = 0; i < count[0]; ++i) {
+      if(is_border(h, mesh) || graph.patch_of_face(face(h, mesh)) != rect.patch || degree(face(h, mesh), mesh) != 4 ||
+         !seen.insert(graph.indices()(face(h, mesh))).second)
+        return {};
+      const auto h1 = next(h, mesh), h2 = next(h1, mesh);
+      if(!put(source(h, mesh), i, j) || !put(target(h, mesh), i + 1, j) || !put(target(h1, mesh), i + 1, j + 1) ||
+         !put(target(h2, mesh), i, j + 1))
+        return {};
+      if(i + 1 < count[0]) h = next(opposite(h1, mesh), mesh);
+    }
+    if(j + 1 < count[1]) row = opposite(next(next(row, mesh), mesh), mesh);
+  }
+  // The walk's corners are the rectangle's.
+  const std::array<std::array<std::size_t, 2>, 4> corner{{{{0, 0}}, {{count[0], 0}}, {{count[0], count[1]}}, {{0, count[1]}}}};
+  for(unsigned k = 0; k < 4; ++k) {
+    const auto it = grid.find(graph.indices()(source(graph.dart_halfedge(rect.darts[k]), mesh)));
+    if(it == grid.end() || it->second != corner[k]) return {};
+  }
+  return grid;
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
-/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized): each
-/// patch by mean value coordinates, or by Tutte's barycentric map where those fold a triangle
-/// (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
+/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized): when
+/// every patch is a grid of the input's quads (no singular vertex inside, as on the input's own
+/// layout), each by its grid, evenly along each side (`Quad_domain_parametrization::grid_rectangles`);
+/// otherwise each patch by mean value coordinates with its border by arc length, or by Tutte's
+/// barycentric map where those fold a triangle (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
 /// patch when it is not a disk with its four corners on its border.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
@@ -152,6 +203,12 @@ void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::V
 ///     \cgalParamType{a model of `ReadablePropertyMap` with
 ///       `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type and a CGAL `Point_3` as value type}
 ///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{grid_patches}
+///     \cgalParamDescription{whether the patches are mapped by their grids of the input's quads when
+///       every patch is one; `false` maps every patch by mean value coordinates (the paper's single-patch map)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -196,6 +253,18 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   for(face_descriptor f : faces(mesh)) faces_of_patch[graph.patch_of_face(f)].push_back(f);
   std::vector<std::size_t> local(index.halfedge_bound(), none); // wedge root -> patch mesh vertex
 
+  // Grids only when every patch is one (the input's own layout): a side's points are shared by
+  // its two rectangles, and a grid places them evenly where the other map would by arc length.
+  std::vector<std::unordered_map<std::size_t, std::array<std::size_t, 2>>> grids;
+  if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true)) {
+    for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+      grids.push_back(internal::grid_of_patch(graph, domain.rectangle(r), faces_of_patch[domain.rectangle(r).patch].size()));
+      if(grids.back().empty()) {
+        grids.clear();
+        break;
+      }
+    }
+  }
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
     std::ostringstream name;
@@ -242,9 +311,19 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
       if(!pm.is_border(c)) throw std::runtime_error(name.str() + ": a corner is not on the patch's border");
     const std::vector<unsigned> sides = internal::sides_of_vertices(pm, corner, border);
     auto uvmap = pm.template add_property_map<Patch_vertex, Point_2>("v:uv").first;
-    bool fallback = false;
-    internal::map_patch_to_square(pm, corner, border, sides, uvmap, fallback, name.str());
-    if(fallback) result.fallback_rectangles.push_back(r);
+    if(!grids.empty()) {
+      const auto& grid = grids[r];
+      const double columns = double(graph.arc(rect.darts[0] / 2).halfedges.size()), rows = double(graph.arc(rect.darts[1] / 2).halfedges.size());
+      for(Patch_vertex v : pm.vertices()) {
+        const auto& ij = grid.at(global[std::size_t(v)]);
+        uvmap[v] = Point_2(double(ij[0]) / columns, double(ij[1]) / rows);
+      }
+      result.grid_rectangles.push_back(r);
+    } else {
+      bool fallback = false;
+      internal::map_patch_to_square(pm, corner, border, sides, uvmap, fallback, name.str());
+      if(fallback) result.fallback_rectangles.push_back(r);
+    }
 
     // The parameterizer's square may be turned or mirrored: bring corner k to corner k of the
     // unit square, then scale to the rectangle's size.
