@@ -258,15 +258,17 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   }
   const Quad_domains::Smoothing_statistics first = r.smoothing;
   r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+  bool afresh = false;
   if(r.smoothing.flipped_after > first.flipped_after) {
     // The rescale scaled two glued rectangles differently and folded a triangle across their
     // side that the smoothing could not open: map afresh at the new sizes (the initial map
     // folds none) and smooth that instead.
     r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
     r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+    afresh = true;
   }
   r.smoothing.flipped_before = first.flipped_before;
-  r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle;
+  if(!afresh) r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle; // else counted from the fresh map
   if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {
     const auto map = get_parameter(np, Quad_domains::internal_np::vertex_domain_point);
     for(auto v : vertices(mesh)) put(map, v, r.parametrization.vertex_points[r.simplified_graph.indices()(v)]);

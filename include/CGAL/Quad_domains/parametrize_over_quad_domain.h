@@ -145,12 +145,12 @@ void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::V
 }
 
 // The patch of `rect` as a grid of the input's quads, when it is one (a patch with no singular
-// vertex inside, as every patch of an unsimplified layout is): per input vertex index its grid
-// point (i, j) over the counts of edges along sides 0 and 1, walking row by row from corner 0;
-// empty when the walk leaves the patch, meets a face twice, gives a vertex two points or does
-// not cover the patch.
+// vertex inside, as every patch of an unsimplified layout is): per input vertex index its point
+// (i / n, j / m) of the unit square, for column i and row j of the n by m grid, walking row by
+// row from corner 0; empty when the walk leaves the patch, meets a face twice, gives a vertex
+// two points or does not cover the patch.
 template <class PolygonMesh>
-std::unordered_map<std::size_t, std::array<std::size_t, 2>> grid_of_patch(const Separatrix_graph<PolygonMesh>& graph,
+std::unordered_map<std::size_t, std::array<double, 2>> grid_of_patch(const Separatrix_graph<PolygonMesh>& graph,
                                                                           const Quad_domain::Rectangle& rect,
                                                                           std::size_t patch_faces)
 {
@@ -158,7 +158,7 @@ std::unordered_map<std::size_t, std::array<std::size_t, 2>> grid_of_patch(const 
   std::array<std::size_t, 4> count;
   for(unsigned k = 0; k < 4; ++k) count[k] = graph.arc(rect.darts[k] / 2).halfedges.size();
   std::unordered_map<std::size_t, std::array<std::size_t, 2>> grid;
-  if(count[0] != count[2] || count[1] != count[3] || count[0] * count[1] != patch_faces) return grid;
+  if(count[0] != count[2] || count[1] != count[3] || count[0] * count[1] != patch_faces) return {};
   std::unordered_set<std::size_t> seen;
   auto put = [&](typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, std::size_t i, std::size_t j) {
     const auto inserted = grid.emplace(graph.indices()(v), std::array<std::size_t, 2>{{i, j}});
@@ -185,7 +185,9 @@ std::unordered_map<std::size_t, std::array<std::size_t, 2>> grid_of_patch(const 
     const auto it = grid.find(graph.indices()(source(graph.dart_halfedge(rect.darts[k]), mesh)));
     if(it == grid.end() || it->second != corner[k]) return {};
   }
-  return grid;
+  std::unordered_map<std::size_t, std::array<double, 2>> unit;
+  for(const auto& g : grid) unit.emplace(g.first, std::array<double, 2>{{double(g.second[0]) / double(count[0]), double(g.second[1]) / double(count[1])}});
+  return unit;
 }
 
 } // namespace internal
@@ -255,7 +257,7 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
 
   // Grids only when every patch is one (the input's own layout): a side's points are shared by
   // its two rectangles, and a grid places them evenly where the other map would by arc length.
-  std::vector<std::unordered_map<std::size_t, std::array<std::size_t, 2>>> grids;
+  std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids;
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true)) {
     for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
       grids.push_back(internal::grid_of_patch(graph, domain.rectangle(r), faces_of_patch[domain.rectangle(r).patch].size()));
@@ -312,11 +314,9 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
     const std::vector<unsigned> sides = internal::sides_of_vertices(pm, corner, border);
     auto uvmap = pm.template add_property_map<Patch_vertex, Point_2>("v:uv").first;
     if(!grids.empty()) {
-      const auto& grid = grids[r];
-      const double columns = double(graph.arc(rect.darts[0] / 2).halfedges.size()), rows = double(graph.arc(rect.darts[1] / 2).halfedges.size());
       for(Patch_vertex v : pm.vertices()) {
-        const auto& ij = grid.at(global[std::size_t(v)]);
-        uvmap[v] = Point_2(double(ij[0]) / columns, double(ij[1]) / rows);
+        const std::array<double, 2>& uv = grids[r].at(global[std::size_t(v)]);
+        uvmap[v] = Point_2(uv[0], uv[1]);
       }
       result.grid_rectangles.push_back(r);
     } else {
