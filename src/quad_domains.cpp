@@ -722,7 +722,8 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
     if(r.openings > 0) std::cerr << ", opening " << r.openings_tried << "/" << r.openings << " led nowhere";
     std::cerr << ", " << r.seconds << " s\n" << std::defaultfloat;
   };
-  // The smoothing runs twice, before and after the domain is sized again from its map (Sec. 4.6).
+  // The smoothing runs twice, before and after the domain is sized again from its map (Sec. 4.6),
+  // except on a map of grids, which it leaves as it is.
   std::size_t smoothing_run = 0;
   double smoothing_print = -1;
   auto smoothing_progress = [&](const QD::Smoothing_progress& p) {
@@ -882,7 +883,7 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
     os << "  parametrization: " << r.parametrization.fallback_rectangles.size()
        << " rectangles mapped by Tutte's barycentric map (their mean value map folded)\n";
   if(!r.parametrization.grid_rectangles.empty())
-    os << "  parametrization: every patch is a grid of the input's quads, each mapped by its grid\n";
+    os << "  parametrization: every patch is a grid of the input's quads, each mapped by its grid (the input's own map: not smoothed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";

@@ -118,6 +118,48 @@ struct Quad_domain_result
   double remesh_seconds = 0;                   ///< of the remesh and its measurement, in seconds
 };
 
+namespace internal {
+
+// Sizing interleaved with smoothing (Sec. 4.6): the smoothing, the domain sized again from the
+// smoothed map's stretch (every point keeping its place relative to its rectangle), and the
+// smoothing again.
+template <class PolygonMesh, class NamedParameters>
+void smooth_and_size_again(Quad_domain_result<PolygonMesh>& r, const std::pair<double, double>& interval, Sizing_fit fit,
+                           const NamedParameters& np)
+{
+  r.smoothing = smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+  std::vector<std::array<std::size_t, 2>> old_size(r.domain.number_of_rectangles());
+  for(std::size_t i = 0; i < old_size.size(); ++i) old_size[i] = r.domain.rectangle(i).size;
+  r.sizing = size_quad_domain(
+      r.domain, parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph, np),
+      interval.first, interval.second, 1001, fit);
+  for(Domain_point& p : r.parametrization.vertex_points) {
+    if(p.rectangle == Quad_domain::none) continue;
+    // A point on a side (within the domain's tolerance, relative to the rectangle's size)
+    // goes exactly onto it first, so that it stays there when the rectangle shrinks.
+    const auto& old = old_size[p.rectangle];
+    const double eps = Quad_domain::side_tolerance(old);
+    auto onto_side = [eps](double x, double size) { return std::abs(x) <= eps ? 0.0 : std::abs(x - size) <= eps ? size : x; };
+    p.u = onto_side(p.u, double(old[0])) * double(r.domain.rectangle(p.rectangle).size[0]) / double(old[0]);
+    p.v = onto_side(p.v, double(old[1])) * double(r.domain.rectangle(p.rectangle).size[1]) / double(old[1]);
+  }
+  const Smoothing_statistics first = r.smoothing;
+  r.smoothing = smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+  bool afresh = false;
+  if(r.smoothing.flipped_after > first.flipped_after) {
+    // The rescale scaled two glued rectangles differently and folded a triangle across their
+    // side that the smoothing could not open: map afresh at the new sizes (the initial map
+    // folds none) and smooth that instead.
+    r.parametrization = parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
+    r.smoothing = smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
+    afresh = true;
+  }
+  r.smoothing.flipped_before = first.flipped_before;
+  if(!afresh) r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle; // else counted from the fresh map
+}
+
+} // namespace internal
+
 } // namespace Quad_domains
 
 /// \ingroup PkgQuadDomainsRef
@@ -172,7 +214,9 @@ struct Quad_domain_result
 ///   \cgalParamNBegin{grid_patches}
 ///     \cgalParamDescription{whether the patches are mapped by their grids of the input's quads when every
 ///       patch is one, as on the input's own layout (`Quad_domains::parametrize_over_quad_domain()`);
-///       `false` maps every patch by mean value coordinates}
+///       that map is the input's own parametrization, which is neither smoothed nor sized again from
+///       (the sizing from the arcs' lengths stands); `false` maps every patch by mean value
+///       coordinates, smoothed and sized twice as on any other layout}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
@@ -235,40 +279,19 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
   r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
                                             interval.first, interval.second, 1001, fit);
   const auto t3 = Clock::now();
-  // Sizing interleaved with smoothing (Sec. 4.6): sized again from the smoothed map's stretch;
-  // every point keeps its place relative to its rectangle, and the smoothing goes on.
   r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
-  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
-  {
-    std::vector<std::array<std::size_t, 2>> old_size(r.domain.number_of_rectangles());
-    for(std::size_t i = 0; i < old_size.size(); ++i) old_size[i] = r.domain.rectangle(i).size;
-    r.sizing = Quad_domains::size_quad_domain(
-        r.domain, Quad_domains::parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph, np),
-        interval.first, interval.second, 1001, fit);
-    for(Quad_domains::Domain_point& p : r.parametrization.vertex_points) {
-      if(p.rectangle == Quad_domains::Quad_domain::none) continue;
-      // A point on a side (within the domain's tolerance, relative to the rectangle's size)
-      // goes exactly onto it first, so that it stays there when the rectangle shrinks.
-      const auto& old = old_size[p.rectangle];
-      const double eps = Quad_domains::Quad_domain::side_tolerance(old);
-      auto onto_side = [eps](double x, double size) { return std::abs(x) <= eps ? 0.0 : std::abs(x - size) <= eps ? size : x; };
-      p.u = onto_side(p.u, double(old[0])) * double(r.domain.rectangle(p.rectangle).size[0]) / double(old[0]);
-      p.v = onto_side(p.v, double(old[1])) * double(r.domain.rectangle(p.rectangle).size[1]) / double(old[1]);
-    }
+  if(r.parametrization.grid_rectangles.size() == r.domain.number_of_rectangles()) {
+    // Every patch mapped by its grid (the input's own layout): this is the input's own
+    // parametrization, already smooth where Sec. 4.4 would make it so (no jagged side, no
+    // vertex to move to another rectangle), and the conformal smoothing only trades the
+    // grids' alignment away (worse right angles on every artist mesh measured); without it
+    // no rectangle's content changes, so the sizing from the surface stands (Sec. 4.6).
+    const Quad_domains::Named_function_parameters<std::size_t, Quad_domains::internal_np::smoothing_passes_t, NamedParameters>
+        statistics_only(0, np); // no pass: the statistics of the map as it is
+    r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, statistics_only);
+  } else {
+    Quad_domains::internal::smooth_and_size_again(r, interval, fit, np);
   }
-  const Quad_domains::Smoothing_statistics first = r.smoothing;
-  r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
-  bool afresh = false;
-  if(r.smoothing.flipped_after > first.flipped_after) {
-    // The rescale scaled two glued rectangles differently and folded a triangle across their
-    // side that the smoothing could not open: map afresh at the new sizes (the initial map
-    // folds none) and smooth that instead.
-    r.parametrization = Quad_domains::parametrize_over_quad_domain(r.simplified_graph, r.domain, np);
-    r.smoothing = Quad_domains::smooth_quad_domain_parametrization(r.simplified_graph, r.domain, r.parametrization, np);
-    afresh = true;
-  }
-  r.smoothing.flipped_before = first.flipped_before;
-  if(!afresh) r.smoothing.moved_to_other_rectangle += first.moved_to_other_rectangle; // else counted from the fresh map
   if constexpr(!is_default_parameter<NamedParameters, Quad_domains::internal_np::vertex_domain_point_t>::value) {
     const auto map = get_parameter(np, Quad_domains::internal_np::vertex_domain_point);
     for(auto v : vertices(mesh)) put(map, v, r.parametrization.vertex_points[r.simplified_graph.indices()(v)]);

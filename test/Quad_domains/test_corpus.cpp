@@ -40,26 +40,20 @@ std::vector<std::string> corpus_files()
 
 // Where a bound of issue 16 does not hold yet, and which (measured at the default fit,
 // Sizing_fit::lengths): "bow" 3D bow ties, "domain" quads folded in the parameter domain,
-// "angle", "ratio", "distance" (the maximum). Their
-// figures are printed, and every other check still holds. On the QuadriFlow meshes every
-// patch of the input's own layout is one quad, so the remesh samples the input's vertices, and
-// unfolds the input's bow ties (cheburashka_qf3000 has 8) by moving the crossings. On the
-// artist meshes a side class ties lengths up to 250 times apart, which the paper's sizing
-// cannot square (Sizing_fit::shapes does better there, at a cost on curved strips: see the
-// manual), and the smoothing trades the grids' alignment for conformality. fandisk's remesh at
-// half the edge length has about the input's 764 quads (the sizing from the smoothed map
-// comes out coarse) and its largest distance is 2.2 %.
+// "angle", "ratio", "distance" (the maximum). Their figures are printed, and every other check
+// still holds. On the input's own layout every patch is mapped by its grid and neither smoothed
+// nor sized again, so the remesh follows the input's quads; on the QuadriFlow meshes every
+// patch is one quad, and the remesh unfolds the input's bow ties (cheburashka_qf3000 has 8) by
+// moving the crossings. On the artist meshes a side class ties lengths up to 250 times apart,
+// which the paper's sizing (a class's mean length) cannot square: on capybara and pheasant at
+// the default edge length the quads come out less square than the input's (Sizing_fit::shapes
+// meets the bound there, with more quads: see the manual). otter has 8 quads with a corner
+// turned, which the remesh at half the edge length subdivides; the unfolding opens all but one,
+// left folded in the domain, among the 300 samples it moves.
 const std::map<std::string, std::string> open_bounds = {
-    {"quad/fandisk_quad.off", "distance"},
-    {"wild/canary_quad.obj", "angle"},
-    {"wild/capybara_quad.obj", "angle ratio"},
-    {"wild/horse03b_quad.obj", "distance"},
-    {"wild/llama_quad.obj", "angle"},
-    {"wild/monkey_quad.obj", "angle"},
-    {"wild/otter_quad.obj", "ratio"},
-    {"wild/pheasant_quad.obj", "angle"},
-    {"wild/tortoise_shell_quad.obj", "angle"},
-    {"wild/wallaby_quad.obj", "angle ratio"},
+    {"wild/capybara_quad.obj", "ratio"},
+    {"wild/otter_quad.obj", "domain"},
+    {"wild/pheasant_quad.obj", "ratio"},
 };
 
 bool is_open(const std::string& mesh, const std::string& bound)

@@ -980,4 +980,45 @@ TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
   }
 }
 
+// The pipeline on the input's own layout (max_moves 0): the grid map is the input's own
+// parametrization, which neither the smoothing nor a second sizing changes: the final sizes are
+// those of the arcs' lengths, and every point is the grid map's at them. With grid_patches(false)
+// the same layout is mapped by mean value coordinates and smoothed (some vertices change
+// rectangle, and the energy falls).
+TEST(Parametrization, GridMapOfTheInputLayoutIsNeitherSmoothedNorSizedAgain)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / "fandisk_quad.off").string(), m).has_errors());
+  const double l = 0.5 * mean_edge_length(m);
+  const auto r = CGAL::simplify_quad_domain(m, QD::parameters::max_moves(0).target_edge_length(l));
+  ASSERT_TRUE(r.has_domain) << r.domain_error;
+  EXPECT_EQ(r.parametrization.grid_rectangles.size(), r.domain.number_of_rectangles());
+  EXPECT_EQ(r.smoothing.energy.size(), 1u); // the energy of the map as it is, no pass
+  EXPECT_EQ(r.smoothing.moved_to_other_rectangle, 0u);
+  QD::Quad_domain d = QD::make_quad_domain(r.simplified_graph);
+  const auto interval = QD::scale_interval_for_edge_length(l);
+  QD::size_quad_domain(d, QD::surface_side_lengths(d, r.simplified_graph), interval.first, interval.second);
+  std::size_t resized = 0;
+  for(std::size_t i = 0; i < d.number_of_rectangles(); ++i) resized += d.rectangle(i).size == r.domain.rectangle(i).size ? 0 : 1;
+  EXPECT_EQ(resized, 0u);
+  const QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(r.simplified_graph, r.domain);
+  ASSERT_EQ(p.vertex_points.size(), r.parametrization.vertex_points.size());
+  std::size_t moved = 0;
+  for(std::size_t v = 0; v < p.vertex_points.size(); ++v) {
+    const QD::Domain_point &a = p.vertex_points[v], &b = r.parametrization.vertex_points[v];
+    moved += a.rectangle == b.rectangle && a.u == b.u && a.v == b.v ? 0 : 1;
+  }
+  EXPECT_EQ(moved, 0u);
+  const auto smoothed = CGAL::simplify_quad_domain(m, QD::parameters::max_moves(0).target_edge_length(l).grid_patches(false));
+  ASSERT_TRUE(smoothed.has_domain);
+  EXPECT_TRUE(smoothed.parametrization.grid_rectangles.empty());
+  EXPECT_GT(smoothed.smoothing.energy.size(), 1u);
+  EXPECT_LT(smoothed.smoothing.energy.back(), smoothed.smoothing.energy.front());
+  std::cout << "fandisk's own layout at half the edge length: " << r.domain.number_of_rectangles() << " grids, "
+            << r.remesh.number_of_faces() << " quads, angle deviation " << r.remesh_quality.angle_deviation_deg
+            << " deg; by mean value coordinates and smoothed, " << smoothed.remesh.number_of_faces() << " quads, "
+            << smoothed.remesh_quality.angle_deviation_deg << " deg\n";
+}
+
 } // namespace
