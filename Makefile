@@ -14,8 +14,10 @@ build-release: deps
 	cmake -S . -B $(RELEASE_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 	cmake --build $(RELEASE_DIR) -j $(JOBS)
 
+# The benchmarks are built in Release only: they measure, and Debug builds of them would only
+# take time.
 build-debug: deps
-	cmake -S . -B $(DEBUG_DIR) -DCMAKE_BUILD_TYPE=Debug $(CMAKE_FLAGS)
+	cmake -S . -B $(DEBUG_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 	cmake --build $(DEBUG_DIR) -j $(JOBS)
 
 demo: build-release
@@ -37,11 +39,12 @@ test: test-release test-debug
 SANITIZE_DIR := build/sanitize
 # The remesh at two densities of the six largest shared meshes (5k to 27k quads) takes 5 to 50
 # minutes each under the sanitizers, and is left out as in Debug; so is the installed package's
-# consumer, which checks packaging and is built and run in Release and Debug. At -O1, as the
-# sanitizers advise: assertions stay on, the tests run faster, builds take as long.
+# consumer, which checks packaging and is built and run in Release and Debug, and the examples,
+# which run there too. At -O1, as the sanitizers advise: assertions stay on, the tests run
+# faster, builds take as long.
 SANITIZE_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF \
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DQUAD_DOMAINS_BUILD_BENCHMARKS=OFF -DQUAD_DOMAINS_BUILD_EXAMPLES=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

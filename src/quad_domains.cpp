@@ -99,8 +99,10 @@ const std::map<std::string, std::string> command_help = {
      "    remesh.obj                the quad remesh\n"
      "  The last three need every patch of the simplified graph to be a rectangle.\n"
      "  --edge-length L       target edge length of the remesh (default: the input's mean edge length)\n"
-     "  --sizing FIT          lengths (default) or shapes: one length per class of sides that must be\n"
-     "                        equal, the paper's mean of the sides, or fitted to the rectangles' shapes\n"
+     "  --sizing FIT          auto (default), lengths or shapes: one length per class of sides that\n"
+     "                        must be equal, the paper's mean of the sides, or fitted to the rectangles'\n"
+     "                        shapes; auto: shapes on the input's own layout (every patch a grid of its\n"
+     "                        quads, as with --max-moves 0), lengths otherwise\n"
      "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
      "  --features MODE       none (default), freeze or snap. freeze: separatrices on creases are never\n"
      "                        deleted; snap: they may be (Sec. 3.7). With both, the smoothing pulls\n"
@@ -490,7 +492,7 @@ struct Simplify_options
   bool quiet = false;
   bool report = false; // also write report.html
   bool unfold = true;  // move samples of folded quads (--no-unfold: keep integer points)
-  QD::Sizing_fit sizing = QD::Sizing_fit::lengths;
+  QD::Sizing_fit sizing = QD::Sizing_fit::automatic;
 };
 
 Simplify_options simplify_options(const Arguments& args)
@@ -519,10 +521,10 @@ Simplify_options simplify_options(const Arguments& args)
   o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
   if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
   o.unfold = !args.flag("--no-unfold");
-  const std::string fit = args.value("--sizing", "lengths");
+  const std::string fit = args.value("--sizing", "auto");
   if(fit == "shapes") o.sizing = QD::Sizing_fit::shapes;
   else if(fit == "lengths") o.sizing = QD::Sizing_fit::lengths;
-  else throw Bad_usage("--sizing takes shapes or lengths, not '" + fit + "'");
+  else if(fit != "auto") throw Bad_usage("--sizing takes auto, shapes or lengths, not '" + fit + "'");
   o.quiet = args.flag("--quiet");
   o.report = args.flag("--report");
 #ifndef QUAD_DOMAINS_WITH_REPORT
@@ -885,7 +887,7 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
   if(!r.parametrization.grid_rectangles.empty())
     os << "  parametrization: every patch is a grid of the input's quads, each mapped by its grid (the input's own map: not smoothed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
-  os << "  sizing: w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
+  os << "  sizing: " << (r.sizing.fit == QD::Sizing_fit::shapes ? "shapes" : "lengths") << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";
   if(r.smoothing.snapped_edges > 0)
     os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)

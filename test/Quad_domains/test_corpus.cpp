@@ -14,8 +14,6 @@
 
 #include <filesystem>
 #include <optional>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -38,34 +36,13 @@ std::vector<std::string> corpus_files()
   return names;
 }
 
-// Where a bound of issue 16 does not hold yet, and which (measured at the default fit,
-// Sizing_fit::lengths): "bow" 3D bow ties, "domain" quads folded in the parameter domain,
-// "angle", "ratio", "distance" (the maximum). Their figures are printed, and every other check
-// still holds. On the input's own layout every patch is mapped by its grid and neither smoothed
-// nor sized again, so the remesh follows the input's quads; on the QuadriFlow meshes every
-// patch is one quad, and the remesh unfolds the input's bow ties (cheburashka_qf3000 has 8) by
-// moving the crossings. On the artist meshes a side class ties lengths up to 250 times apart,
-// which the paper's sizing (a class's mean length) cannot square: on capybara and pheasant at
-// the default edge length the quads come out less square than the input's (Sizing_fit::shapes
-// meets the bound there, with more quads: see the manual). otter has 8 quads with a corner
-// turned, which the remesh at half the edge length subdivides; the unfolding opens all but one,
-// left folded in the domain, among the 300 samples it moves.
-const std::map<std::string, std::string> open_bounds = {
-    {"wild/capybara_quad.obj", "ratio"},
-    {"wild/otter_quad.obj", "domain"},
-    {"wild/pheasant_quad.obj", "ratio"},
-};
-
-bool is_open(const std::string& mesh, const std::string& bound)
-{
-  const auto it = open_bounds.find(mesh);
-  if(it == open_bounds.end()) return false;
-  std::istringstream words(it->second);
-  for(std::string w; words >> w;)
-    if(w == bound) return true;
-  return false;
-}
-
+// Every bound of issue 16 holds on the input's own layout. There every patch is mapped by its
+// grid and neither smoothed nor sized again, so the remesh follows the input's quads; on the
+// QuadriFlow meshes every patch is one quad, and the remesh unfolds the input's bow ties
+// (cheburashka_qf3000 has 8) by moving the crossings. On the artist meshes a side class ties
+// lengths up to 250 times apart, which the paper's sizing (a class's mean length) cannot square:
+// the sizing fits the rectangles' shapes instead (Sizing_fit::automatic), without which capybara
+// and pheasant miss the edge ratio at the default edge length and otter folds a quad at half.
 class Corpus_mesh : public ::testing::TestWithParam<std::string>
 {};
 
@@ -94,23 +71,17 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
               << ", grid maps " << r.parametrization.grid_rectangles.size()
               << "; distance input to remesh RMS " << 100 * to.rms / diagonal << " %, max " << 100 * to.max / diagonal
               << " %; remesh to input RMS " << 100 * from.rms / diagonal << " %, max " << 100 * from.max / diagonal << " %\n";
-    const std::string& mesh = GetParam();
-    if(!is_open(mesh, "bow")) {
-      EXPECT_EQ(q.bow_ties, 0u);
-    }
-    if(!is_open(mesh, "domain")) {
-      EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
-    }
-    if(!is_open(mesh, "angle")) {
-      EXPECT_LE(q.angle_deviation_deg, (std::max)(10.0, in.angle_deviation_deg + 1));
-    }
-    if(!is_open(mesh, "ratio")) {
-      EXPECT_GE(q.edge_ratio, (std::min)(0.60, in.edge_ratio - 0.05));
-    }
+    // Sized by the shapes exactly where every patch is mapped by its grid (a torus of one
+    // patch glued to itself is not such a grid).
+    const bool grids = r.parametrization.grid_rectangles.size() == r.domain.number_of_rectangles();
+    EXPECT_EQ(QD::every_patch_is_a_grid(r.simplified_graph, r.domain), grids);
+    EXPECT_EQ(r.sizing.fit, grids ? QD::Sizing_fit::shapes : QD::Sizing_fit::lengths);
+    EXPECT_EQ(q.bow_ties, 0u);
+    EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
+    EXPECT_LE(q.angle_deviation_deg, (std::max)(10.0, in.angle_deviation_deg + 1));
+    EXPECT_GE(q.edge_ratio, (std::min)(0.60, in.edge_ratio - 0.05));
     EXPECT_LE((std::max)(to.rms, from.rms), 0.005 * diagonal);
-    if(!is_open(mesh, "distance")) {
-      EXPECT_LE((std::max)(to.max, from.max), 0.02 * diagonal);
-    }
+    EXPECT_LE((std::max)(to.max, from.max), 0.02 * diagonal);
   }
 }
 

@@ -206,19 +206,24 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
 
   // The shape fit: no class lengths fit the rectangles' aspects and sizes better (its
   // objective, re-derived here, at its best shift is at most that of the class means), and the
-  // rectangles keep the measured total area.
+  // remesh's mean edge length is the measured one at w = 1: per rectangle of width W and height
+  // H, about 2 a b edges of total length b W + a H for class lengths a and b.
   QD::Quad_domain shaped = d;
   const QD::Domain_sizing f = QD::size_quad_domain(shaped, lengths, w_min, w_max, 1001, QD::Sizing_fit::shapes);
   EXPECT_EQ(f.fit, QD::Sizing_fit::shapes);
   const double fitted = shape_objective(d, lengths, f.class_lengths), means = shape_objective(d, lengths, s.class_lengths);
   EXPECT_LE(fitted, means + 1e-6 * (1 + means));
-  double area = 0, fitted_area = 0;
+  double along = 0, edges = 0;
   for(std::size_t r = 0; r < d.number_of_rectangles(); ++r) {
     const double w = 0.5 * (lengths[4 * r] + lengths[4 * r + 2]), h = 0.5 * (lengths[4 * r + 1] + lengths[4 * r + 3]);
-    area += w > 0 && h > 0 ? w * h : 0.0;
-    fitted_area += f.class_lengths[d.side_class({r, 0})] * f.class_lengths[d.side_class({r, 1})];
+    if(!(w > 0 && h > 0)) continue;
+    const double a = f.class_lengths[d.side_class({r, 0})], b = f.class_lengths[d.side_class({r, 1})];
+    along += b * w + a * h;
+    edges += 2 * a * b;
   }
-  EXPECT_NEAR(fitted_area, area, 1e-9 * area);
+  EXPECT_NEAR(along, edges, 1e-9 * edges);
+  QD::Quad_domain unresolved = d;
+  EXPECT_THROW(QD::size_quad_domain(unresolved, lengths, w_min, w_max, 1001, QD::Sizing_fit::automatic), std::invalid_argument);
   std::cout << name << ": shape fit objective " << fitted << " (class means: " << means << ")\n";
 }
 
@@ -996,9 +1001,13 @@ TEST(Parametrization, GridMapOfTheInputLayoutIsNeitherSmoothedNorSizedAgain)
   EXPECT_EQ(r.parametrization.grid_rectangles.size(), r.domain.number_of_rectangles());
   EXPECT_EQ(r.smoothing.energy.size(), 1u); // the energy of the map as it is, no pass
   EXPECT_EQ(r.smoothing.moved_to_other_rectangle, 0u);
+  // Sized once, from the surface, by the rectangles' shapes (Sizing_fit::automatic on grids).
+  EXPECT_TRUE(QD::every_patch_is_a_grid(r.simplified_graph, r.domain));
+  EXPECT_EQ(r.sizing.fit, QD::Sizing_fit::shapes);
   QD::Quad_domain d = QD::make_quad_domain(r.simplified_graph);
   const auto interval = QD::scale_interval_for_edge_length(l);
-  QD::size_quad_domain(d, QD::surface_side_lengths(d, r.simplified_graph), interval.first, interval.second);
+  QD::size_quad_domain(d, QD::surface_side_lengths(d, r.simplified_graph), interval.first, interval.second, 1001,
+                       QD::Sizing_fit::shapes);
   std::size_t resized = 0;
   for(std::size_t i = 0; i < d.number_of_rectangles(); ++i) resized += d.rectangle(i).size == r.domain.rectangle(i).size ? 0 : 1;
   EXPECT_EQ(resized, 0u);
@@ -1013,6 +1022,7 @@ TEST(Parametrization, GridMapOfTheInputLayoutIsNeitherSmoothedNorSizedAgain)
   const auto smoothed = CGAL::simplify_quad_domain(m, QD::parameters::max_moves(0).target_edge_length(l).grid_patches(false));
   ASSERT_TRUE(smoothed.has_domain);
   EXPECT_TRUE(smoothed.parametrization.grid_rectangles.empty());
+  EXPECT_EQ(smoothed.sizing.fit, QD::Sizing_fit::lengths);
   EXPECT_GT(smoothed.smoothing.energy.size(), 1u);
   EXPECT_LT(smoothed.smoothing.energy.back(), smoothed.smoothing.energy.front());
   std::cout << "fandisk's own layout at half the edge length: " << r.domain.number_of_rectangles() << " grids, "

@@ -190,7 +190,32 @@ std::unordered_map<std::size_t, std::array<double, 2>> grid_of_patch(const Separ
   return unit;
 }
 
+// grid_of_patch() of every rectangle of `domain`, or nothing when a patch is not a grid.
+template <class PolygonMesh>
+std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids_of_patches(const Separatrix_graph<PolygonMesh>& graph,
+                                                                                    const Quad_domain& domain)
+{
+  std::vector<std::size_t> patch_faces(graph.number_of_patches(), 0);
+  for(auto f : faces(graph.mesh())) ++patch_faces[graph.patch_of_face(f)];
+  std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids;
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    grids.push_back(grid_of_patch(graph, domain.rectangle(r), patch_faces[domain.rectangle(r).patch]));
+    if(grids.back().empty()) return {};
+  }
+  return grids;
+}
+
 } // namespace internal
+
+/// \ingroup PkgQuadDomainsRef
+/// Whether every patch of `graph` (the rectangles of `domain`) is a grid of the input's quads,
+/// with no singular vertex inside, as on the input's own layout: `parametrize_over_quad_domain()`
+/// then maps each by its grid.
+template <class PolygonMesh>
+bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain)
+{
+  return domain.number_of_rectangles() > 0 && !internal::grids_of_patches(graph, domain).empty();
+}
 
 /// \ingroup PkgQuadDomainsRef
 /// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized): when
@@ -258,15 +283,8 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   // Grids only when every patch is one (the input's own layout): a side's points are shared by
   // its two rectangles, and a grid places them evenly where the other map would by arc length.
   std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids;
-  if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true)) {
-    for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-      grids.push_back(internal::grid_of_patch(graph, domain.rectangle(r), faces_of_patch[domain.rectangle(r).patch].size()));
-      if(grids.back().empty()) {
-        grids.clear();
-        break;
-      }
-    }
-  }
+  if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true))
+    grids = internal::grids_of_patches(graph, domain);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
     std::ostringstream name;

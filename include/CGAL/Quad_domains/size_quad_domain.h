@@ -38,12 +38,18 @@ enum class Sizing_fit {
   /// Beyond the paper: the rectangles' shapes. In logarithms x of the class lengths, per
   /// rectangle of width W and height H (the means of its opposite sides), x_u - x_v = log(W / H)
   /// and, with weight `shape_fit_size_weight`, x_u + x_v = log(W H), each weighted by W H;
-  /// least squares, then all lengths scaled so that the rectangles' total area is the measured
-  /// one. A rectangle then keeps its aspect even where its classes tie lengths far apart, and
-  /// the density follows its area instead: the remesh's quads are squarer, but a thin
+  /// least squares, then all lengths scaled so that the remesh's mean edge length is the target's
+  /// (per rectangle, about 2 l_u l_v edges of total length l_v W + l_u H). A rectangle then keeps
+  /// its aspect even where its classes tie lengths far apart, and the density varies from
+  /// rectangle to rectangle instead: the remesh's quads are squarer, but a thin
   /// rectangle along a curved strip (a fillet) gets fewer of them across, and the remesh cuts
   /// the curve more.
-  shapes
+  shapes,
+  /// What `CGAL::simplify_quad_domain()` chooses by default: `shapes` when every patch is a grid
+  /// of the input's quads (the input's own layout, whose map is not smoothed, so the sizing
+  /// alone gives each quad of the remesh its shape; `Quad_domains::every_patch_is_a_grid()`),
+  /// `lengths` otherwise. `size_quad_domain()` itself needs one of the two.
+  automatic
 };
 
 /// \ingroup PkgQuadDomainsRef
@@ -111,14 +117,19 @@ inline std::vector<double> shape_fitted_class_lengths(const Quad_domain& domain,
   if(solver.info() != Eigen::Success || !x.allFinite()) return mean_lengths;
   std::vector<double> lengths(n);
   for(std::size_t c = 0; c < n; ++c) lengths[c] = std::exp(x(Eigen::Index(c)));
-  // The same total area as measured: the density follows the target, the fit only the shapes.
-  double fitted_area = 0;
-  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
-    fitted_area += lengths[domain.side_class({r, 0})] * lengths[domain.side_class({r, 1})];
-  if(fitted_area > 0 && total_area > 0) {
-    const double k = std::sqrt(total_area / fitted_area);
-    for(double& l : lengths) l *= k;
+  // Scaled so that the remesh's mean edge length is the measured one at w = 1 (the target's):
+  // a rectangle of width W, height H and class lengths a, b has about 2 a b edges, of total
+  // length b W + a H.
+  double along = 0, edges = 0;
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+    const double w = 0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), h = 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3]);
+    if(!(w > 0 && h > 0)) continue;
+    const double a = lengths[domain.side_class({r, 0})], b = lengths[domain.side_class({r, 1})];
+    along += b * w + a * h;
+    edges += 2 * a * b;
   }
+  if(along > 0 && edges > 0)
+    for(double& l : lengths) l *= along / edges;
   return lengths;
 }
 
@@ -135,6 +146,7 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
 {
   if(!(w_min > 0) || !(w_max >= w_min) || !std::isfinite(w_max))
     throw std::invalid_argument("the interval of scales must satisfy 0 < w_min <= w_max < infinity");
+  if(fit == Sizing_fit::automatic) throw std::invalid_argument("size_quad_domain() needs Sizing_fit::lengths or Sizing_fit::shapes");
   CGAL_precondition(side_lengths.size() == 4 * domain.number_of_rectangles());
   const std::size_t n = domain.number_of_side_classes();
   Domain_sizing s;
