@@ -495,6 +495,9 @@ struct Simplify_options
   QD::Sizing_fit sizing = QD::Sizing_fit::automatic;
 };
 
+// The fit as --sizing names it (the result's fit is never `automatic`).
+const char* fit_name(QD::Sizing_fit fit) { return fit == QD::Sizing_fit::shapes ? "shapes" : "lengths"; }
+
 Simplify_options simplify_options(const Arguments& args)
 {
   Simplify_options o;
@@ -595,7 +598,7 @@ std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
   std::ostringstream os;
   os << std::setprecision(10) << "{\"built\": true, \"rectangles\": " << r.domain.number_of_rectangles()
      << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
-     << ", \"sizing\": \"" << (r.sizing.fit == QD::Sizing_fit::shapes ? "shapes" : "lengths") << "\""
+     << ", \"sizing\": \"" << fit_name(r.sizing.fit) << "\""
      << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread << "}";
   return os.str();
 }
@@ -887,7 +890,7 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
   if(!r.parametrization.grid_rectangles.empty())
     os << "  parametrization: every patch is a grid of the input's quads, each mapped by its grid (the input's own map: not smoothed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
-  os << "  sizing: " << (r.sizing.fit == QD::Sizing_fit::shapes ? "shapes" : "lengths") << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
+  os << "  sizing: " << fit_name(r.sizing.fit) << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";
   if(r.smoothing.snapped_edges > 0)
     os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)

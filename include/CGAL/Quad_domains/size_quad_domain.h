@@ -92,14 +92,16 @@ inline std::vector<double> shape_fitted_class_lengths(const Quad_domain& domain,
       for(const auto& b : row) entries.emplace_back(Eigen::Index(a.first), Eigen::Index(b.first), weight * a.second * b.second);
     }
   };
+  // Each rectangle's width and height (the means of its opposite sides), both positive if measured.
+  std::vector<std::array<double, 2>> extent(domain.number_of_rectangles());
   double total_area = 0, measured = 0;
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-    const double w = 0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), h = 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3]);
-    if(w > 0 && h > 0) total_area += w * h, measured += 1;
+    extent[r] = {{0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3])}};
+    if(extent[r][0] > 0 && extent[r][1] > 0) total_area += extent[r][0] * extent[r][1], measured += 1;
   }
   const double unit = measured > 0 ? total_area / measured : 1.0; // weights relative to the mean rectangle
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-    const double w = 0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), h = 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3]);
+    const double w = extent[r][0], h = extent[r][1];
     if(!(w > 0 && h > 0)) continue;
     const std::size_t a = domain.side_class({r, 0}), b = domain.side_class({r, 1});
     add_row({{a, 1.0}, {b, -1.0}}, std::log(w / h), w * h / unit);
@@ -122,7 +124,7 @@ inline std::vector<double> shape_fitted_class_lengths(const Quad_domain& domain,
   // length b W + a H.
   double along = 0, edges = 0;
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
-    const double w = 0.5 * (side_lengths[4 * r] + side_lengths[4 * r + 2]), h = 0.5 * (side_lengths[4 * r + 1] + side_lengths[4 * r + 3]);
+    const double w = extent[r][0], h = extent[r][1];
     if(!(w > 0 && h > 0)) continue;
     const double a = lengths[domain.side_class({r, 0})], b = lengths[domain.side_class({r, 1})];
     along += b * w + a * h;
