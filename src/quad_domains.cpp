@@ -99,10 +99,8 @@ const std::map<std::string, std::string> command_help = {
      "    remesh.obj                the quad remesh\n"
      "  The last three need every patch of the simplified graph to be a rectangle.\n"
      "  --edge-length L       target edge length of the remesh (default: the input's mean edge length)\n"
-     "  --sizing FIT          auto (default), lengths or shapes: one length per class of sides that\n"
-     "                        must be equal, the paper's mean of the sides, or fitted to the rectangles'\n"
-     "                        shapes; auto: shapes on the input's own layout (every patch a grid of its\n"
-     "                        quads, as with --max-moves 0), lengths otherwise\n"
+     "  --sizing FIT          shapes (default) or lengths: one length per class of sides that must be\n"
+     "                        equal, fitted to the rectangles' shapes, or the paper's mean of the sides\n"
      "  --k K                 drift weight of the energy k * drift + extension (default 5)\n"
      "  --features MODE       none (default), freeze or snap. freeze: separatrices on creases are never\n"
      "                        deleted; snap: they may be (Sec. 3.7). With both, the smoothing pulls\n"
@@ -492,10 +490,10 @@ struct Simplify_options
   bool quiet = false;
   bool report = false; // also write report.html
   bool unfold = true;  // move samples of folded quads (--no-unfold: keep integer points)
-  QD::Sizing_fit sizing = QD::Sizing_fit::automatic;
+  QD::Sizing_fit sizing = QD::Sizing_fit::shapes;
 };
 
-// The fit as --sizing names it (the result's fit is never `automatic`).
+// The fit as --sizing names it.
 const char* fit_name(QD::Sizing_fit fit) { return fit == QD::Sizing_fit::shapes ? "shapes" : "lengths"; }
 
 Simplify_options simplify_options(const Arguments& args)
@@ -524,10 +522,10 @@ Simplify_options simplify_options(const Arguments& args)
   o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
   if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
   o.unfold = !args.flag("--no-unfold");
-  const std::string fit = args.value("--sizing", "auto");
+  const std::string fit = args.value("--sizing", "shapes");
   if(fit == "shapes") o.sizing = QD::Sizing_fit::shapes;
   else if(fit == "lengths") o.sizing = QD::Sizing_fit::lengths;
-  else if(fit != "auto") throw Bad_usage("--sizing takes auto, shapes or lengths, not '" + fit + "'");
+  else throw Bad_usage("--sizing takes shapes or lengths, not '" + fit + "'");
   o.quiet = args.flag("--quiet");
   o.report = args.flag("--report");
 #ifndef QUAD_DOMAINS_WITH_REPORT

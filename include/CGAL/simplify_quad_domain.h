@@ -182,12 +182,10 @@ void smooth_and_size_again(Quad_domain_result<PolygonMesh>& r, const std::pair<d
 ///   \cgalParamNBegin{sizing_fit}
 ///     \cgalParamDescription{how the sizing (Sec. 4.6, `Quad_domains::size_quad_domain()`) fits one length
 ///       per side class: `Quad_domains::Sizing_fit::lengths` (the paper's: the mean of the class's
-///       sides), `Quad_domains::Sizing_fit::shapes` (each rectangle's aspect, beyond the paper), or
-///       `Quad_domains::Sizing_fit::automatic`: `shapes` when every patch is a grid of the input's
-///       quads (the input's own layout, as with `max_moves` 0, whose grid map is not smoothed, so the
-///       sizing alone gives each quad its shape), `lengths` otherwise}
+///       sides) or `Quad_domains::Sizing_fit::shapes` (each rectangle's aspect, beyond the paper:
+///       squarer quads, on the input's own layout and on simplified ones)}
 ///     \cgalParamType{`Quad_domains::Sizing_fit`}
-///     \cgalParamDefault{`Quad_domains::Sizing_fit::automatic`}
+///     \cgalParamDefault{`Quad_domains::Sizing_fit::shapes`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{snapping_distance}
 ///     \cgalParamDescription{with `feature_handling` `snap` or `freeze` and creases in
@@ -278,12 +276,8 @@ Quad_domains::Quad_domain_result<PolygonMesh> simplify_quad_domain(const Polygon
     }
     interval = Quad_domains::scale_interval_for_edge_length(length);
   }
-  Quad_domains::Sizing_fit fit = choose_parameter(get_parameter(np, Quad_domains::internal_np::sizing_fit), Quad_domains::Sizing_fit::automatic);
-  if(fit == Quad_domains::Sizing_fit::automatic) {
-    const bool grids = choose_parameter(get_parameter(np, Quad_domains::internal_np::grid_patches), true) &&
-                       Quad_domains::every_patch_is_a_grid(r.simplified_graph, r.domain);
-    fit = grids ? Quad_domains::Sizing_fit::shapes : Quad_domains::Sizing_fit::lengths;
-  }
+  const Quad_domains::Sizing_fit fit =
+      choose_parameter(get_parameter(np, Quad_domains::internal_np::sizing_fit), Quad_domains::Sizing_fit::shapes);
   r.sizing = Quad_domains::size_quad_domain(r.domain, Quad_domains::surface_side_lengths(r.domain, r.simplified_graph, np),
                                             interval.first, interval.second, 1001, fit);
   const auto t3 = Clock::now();

@@ -41,7 +41,7 @@ std::vector<std::string> corpus_files()
 // QuadriFlow meshes every patch is one quad, and the remesh unfolds the input's bow ties
 // (cheburashka_qf3000 has 8) by moving the crossings. On the artist meshes a side class ties
 // lengths up to 250 times apart, which the paper's sizing (a class's mean length) cannot square:
-// the sizing fits the rectangles' shapes instead (Sizing_fit::automatic), without which capybara
+// the sizing fits the rectangles' shapes instead (Sizing_fit::shapes), without which capybara
 // and pheasant miss the edge ratio at the default edge length and otter folds a quad at half.
 class Corpus_mesh : public ::testing::TestWithParam<std::string>
 {};
@@ -71,11 +71,11 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
               << ", grid maps " << r.parametrization.grid_rectangles.size()
               << "; distance input to remesh RMS " << 100 * to.rms / diagonal << " %, max " << 100 * to.max / diagonal
               << " %; remesh to input RMS " << 100 * from.rms / diagonal << " %, max " << 100 * from.max / diagonal << " %\n";
-    // Sized by the shapes exactly where every patch is mapped by its grid (a torus of one
-    // patch glued to itself is not such a grid).
+    // Every patch is mapped by its grid exactly where every_patch_is_a_grid() says so (a torus
+    // of one patch glued to itself is not such a grid); sized by the shapes.
     const bool grids = r.parametrization.grid_rectangles.size() == r.domain.number_of_rectangles();
     EXPECT_EQ(QD::every_patch_is_a_grid(r.simplified_graph, r.domain), grids);
-    EXPECT_EQ(r.sizing.fit, grids ? QD::Sizing_fit::shapes : QD::Sizing_fit::lengths);
+    EXPECT_EQ(r.sizing.fit, QD::Sizing_fit::shapes);
     EXPECT_EQ(q.bow_ties, 0u);
     EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
     EXPECT_LE(q.angle_deviation_deg, (std::max)(10.0, in.angle_deviation_deg + 1));

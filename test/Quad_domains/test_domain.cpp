@@ -222,8 +222,6 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
     edges += 2 * a * b;
   }
   EXPECT_NEAR(along, edges, 1e-9 * edges);
-  QD::Quad_domain unresolved = d;
-  EXPECT_THROW(QD::size_quad_domain(unresolved, lengths, w_min, w_max, 1001, QD::Sizing_fit::automatic), std::invalid_argument);
   std::cout << name << ": shape fit objective " << fitted << " (class means: " << means << ")\n";
 }
 
@@ -695,10 +693,10 @@ TEST_P(Remesh_shared_mesh, ValidAtTwoDensities)
   const Remesh_check c = expect_valid_remesh(name, m);
   EXPECT_LE(c.rms, 0.005) << file;
   // Open (issues 4 and 17): with default settings the pipeline knows no crease, and fandisk's
-  // quads cut its sharp corners, 2.9 % of the diagonal away at most (2.4 % while the second
-  // sizing counted unmeasured sides 0 and made 790 quads instead of 1026); given its creases
-  // (below) it meets 2 %.
-  EXPECT_LE(c.max, name == "fandisk_quad.off" ? 0.03 : 0.02) << file;
+  // quads cut its sharp corners and fillets, 3.4 % of the diagonal away at most from the remesh
+  // (2.9 % with Sizing_fit::lengths; measured both ways over the faces the largest distance is
+  // 8.9 % with shapes and 9.5 % with lengths); given its creases (below) it meets 2 %.
+  EXPECT_LE(c.max, name == "fandisk_quad.off" ? 0.035 : 0.02) << file;
   if(name == "fandisk_quad.off") {
     Crease_map creases = m.add_property_map<edge_descriptor, bool>("e:crease", false).first;
     CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30, creases);
@@ -961,7 +959,8 @@ TEST(Sizing, UnmeasuredRectanglesTakeTheirClassesMeans)
   // Against the first sizing, from the arcs on the surface.
   QD::Quad_domain first = QD::make_quad_domain(r.simplified_graph);
   const auto interval = QD::scale_interval_for_edge_length(l);
-  QD::size_quad_domain(first, QD::surface_side_lengths(first, r.simplified_graph), interval.first, interval.second);
+  QD::size_quad_domain(first, QD::surface_side_lengths(first, r.simplified_graph), interval.first, interval.second, 1001,
+                       r.sizing.fit);
   std::size_t first_quads = 0;
   for(std::size_t i = 0; i < first.number_of_rectangles(); ++i) first_quads += first.rectangle(i).size[0] * first.rectangle(i).size[1];
   const double quads = double(r.remesh.number_of_faces());
@@ -1044,7 +1043,7 @@ TEST(Parametrization, GridMapOfTheInputLayoutIsNeitherSmoothedNorSizedAgain)
   EXPECT_EQ(r.parametrization.grid_rectangles.size(), r.domain.number_of_rectangles());
   EXPECT_EQ(r.smoothing.energy.size(), 1u); // the energy of the map as it is, no pass
   EXPECT_EQ(r.smoothing.moved_to_other_rectangle, 0u);
-  // Sized once, from the surface, by the rectangles' shapes (Sizing_fit::automatic on grids).
+  // Sized once, from the surface, by the rectangles' shapes (the default fit).
   EXPECT_TRUE(QD::every_patch_is_a_grid(r.simplified_graph, r.domain));
   EXPECT_EQ(r.sizing.fit, QD::Sizing_fit::shapes);
   QD::Quad_domain d = QD::make_quad_domain(r.simplified_graph);
@@ -1065,7 +1064,7 @@ TEST(Parametrization, GridMapOfTheInputLayoutIsNeitherSmoothedNorSizedAgain)
   const auto smoothed = CGAL::simplify_quad_domain(m, QD::parameters::max_moves(0).target_edge_length(l).grid_patches(false));
   ASSERT_TRUE(smoothed.has_domain);
   EXPECT_TRUE(smoothed.parametrization.grid_rectangles.empty());
-  EXPECT_EQ(smoothed.sizing.fit, QD::Sizing_fit::lengths);
+  EXPECT_EQ(smoothed.sizing.fit, QD::Sizing_fit::shapes);
   EXPECT_GT(smoothed.smoothing.energy.size(), 1u);
   EXPECT_LT(smoothed.smoothing.energy.back(), smoothed.smoothing.energy.front());
   std::cout << "fandisk's own layout at half the edge length: " << r.domain.number_of_rectangles() << " grids, "

@@ -44,12 +44,8 @@ enum class Sizing_fit {
   /// rectangle to rectangle instead: the remesh's quads are squarer, but a thin
   /// rectangle along a curved strip (a fillet) gets fewer of them across, and the remesh cuts
   /// the curve more.
-  shapes,
-  /// What `CGAL::simplify_quad_domain()` chooses by default: `shapes` when every patch is a grid
-  /// of the input's quads (the input's own layout, whose map is not smoothed, so the sizing
-  /// alone gives each quad of the remesh its shape; `Quad_domains::every_patch_is_a_grid()`),
-  /// `lengths` otherwise. `size_quad_domain()` itself needs one of the two.
-  automatic
+  /// The default of `CGAL::simplify_quad_domain()`.
+  shapes
 };
 
 /// \ingroup PkgQuadDomainsRef
@@ -148,7 +144,6 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
 {
   if(!(w_min > 0) || !(w_max >= w_min) || !std::isfinite(w_max))
     throw std::invalid_argument("the interval of scales must satisfy 0 < w_min <= w_max < infinity");
-  if(fit == Sizing_fit::automatic) throw std::invalid_argument("size_quad_domain() needs Sizing_fit::lengths or Sizing_fit::shapes");
   CGAL_precondition(side_lengths.size() == 4 * domain.number_of_rectangles());
   const std::size_t n = domain.number_of_side_classes();
   Domain_sizing s;
