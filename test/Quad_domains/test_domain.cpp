@@ -468,15 +468,8 @@ TEST(Interpolation_domain, MapsInvertAndAgreeAlongSharedSides)
 TEST(Remesh, ValidOnGeneratedMeshes)
 {
   for_each_generated_mesh([](const std::string& name, const Mesh& m) {
-    for(double edge_factor : {1.0, 0.5}) {
-      const Remesh_check c = expect_valid_remesh(name, m, edge_factor);
-      // Open (issue 17): the helical torus's layout ties sides 10 and 1 mean edges long, and at
-      // half the edge length (1924 quads, 1.25 times the target's number) its remesh has slivers
-      // 30 to 60 times longer than wide, 4 of which fold (while the second sizing counted
-      // unmeasured sides 0 it made 1210 quads and folded none).
-      const bool strained = name.rfind("helical torus", 0) == 0 && edge_factor < 1;
-      EXPECT_LE(c.quality.folded_quads, strained ? c.faces / 400 : 0u) << name << ", edge factor " << edge_factor;
-    }
+    for(double edge_factor : {1.0, 0.5})
+      EXPECT_EQ(expect_valid_remesh(name, m, edge_factor).quality.folded_quads, 0u) << name << ", edge factor " << edge_factor;
   });
 }
 
