@@ -235,9 +235,8 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 /// common, those triangles that its Face domain holds measure it instead; a side still
 /// unmeasured takes the mean of its class's measured sides (the length of its arc on the surface,
 /// `surface_side_lengths()`, if its class has none), so that it does not pull its class's mean
-/// down. Sizing
-/// again from these (Sec. 4.6) follows the parametrization as the smoothing moved it, instead of
-/// the separatrices' staircases on the mesh.
+/// down. Sizing again from these (Sec. 4.6) follows the parametrization as the smoothing moved
+/// it, instead of the separatrices' staircases on the mesh.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the points of the vertices of the mesh of `graph`\, with which the stretch is measured}
@@ -306,23 +305,23 @@ std::vector<double> parametrized_side_lengths(const Quad_domain& domain, const Q
       if(l.domain != Laid_triangle::none) add(r, l, parametrization.triangles[i]);
     }
   }
-  // A rectangle that no triangle measures takes the mean of the measured sides of its classes
-  // (its arcs' lengths where none is measured): a length 0 would count in the classes' means and
-  // shrink every rectangle of them (on the artist meshes of data/wild, 60 % of the sides, and the
-  // remesh's edges came out twice the target's).
+  // A side that no triangle measures takes the mean of its class's measured sides (its arc's
+  // length where none is measured): a length 0 would count in the class's mean and shrink every
+  // rectangle of it (on the artist meshes of data/wild, 60 % of the sides, and the remesh's edges
+  // came out twice the target's).
   std::vector<double> sum(domain.number_of_side_classes(), 0), count(domain.number_of_side_classes(), 0);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
     for(unsigned k = 0; k < 4 && area[r] > 0; ++k) {
       const std::size_t c = domain.side_class({r, k});
-      sum[c] += double(domain.rectangle(r).size[k % 2]) * stretch[r][k % 2] / area[r];
+      lengths[4 * r + k] = double(domain.rectangle(r).size[k % 2]) * stretch[r][k % 2] / area[r];
+      sum[c] += lengths[4 * r + k];
       count[c] += 1;
     }
   std::vector<double> arcs;
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
-    for(unsigned k = 0; k < 4; ++k) {
+    for(unsigned k = 0; k < 4 && !(area[r] > 0); ++k) {
       const std::size_t c = domain.side_class({r, k});
-      if(area[r] > 0) lengths[4 * r + k] = double(domain.rectangle(r).size[k % 2]) * stretch[r][k % 2] / area[r];
-      else if(count[c] > 0) lengths[4 * r + k] = sum[c] / count[c];
+      if(count[c] > 0) lengths[4 * r + k] = sum[c] / count[c];
       else {
         if(arcs.empty()) arcs = surface_side_lengths(domain, graph, np);
         lengths[4 * r + k] = arcs[4 * r + k];
