@@ -12,6 +12,7 @@
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/read_quad_mesh.h>
 #include <CGAL/Quad_domains/internal/Mesh_topology.h>
+#include <CGAL/Quad_domains/internal/Parametrization_locator.h>
 #include <CGAL/Quad_domains/size_quad_domain.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -771,6 +772,44 @@ TEST(Remesh, UnfoldingMovesSamplesOnTheSurface)
     farthest = (std::max)(farthest, std::sqrt(nearest));
   }
   EXPECT_LT(farthest, 1e-9 * mean_edge_length(m));
+}
+
+// A sample near two singular corners is taken from the Vertex domain of the nearer one. The
+// cube's rectangles, a few units wide at four times the mean edge length, have singular
+// corners at all four corners, several of them within the preference radius of a point.
+TEST(Remesh, SamplesNearTwoSingularCornersUseTheNearerCornersChart)
+{
+  Mesh m;
+  QD::make_twisted_cube(8, 1, m);
+  const auto r = CGAL::simplify_quad_domain(m, QD::parameters::target_edge_length(4 * mean_edge_length(m)));
+  ASSERT_TRUE(r.has_domain) << r.domain_error;
+  const QD::Quad_domain& d = r.domain;
+  const QD::Interpolation_domains domains(d);
+  const QD::internal::Parametrization_locator locator(domains, r.parametrization);
+  std::size_t checked = 0, contested = 0;
+  for(std::size_t i = 0; i < d.number_of_rectangles(); ++i) {
+    const auto& size = d.rectangle(i).size;
+    for(double u = 0.25; u < double(size[0]); u += 0.5)
+      for(double v = 0.25; v < double(size[1]); v += 0.5) {
+        // The singular corners within the radius, nearest first.
+        std::vector<std::pair<double, std::size_t>> near;
+        for(unsigned k = 0; k < 4; ++k) {
+          const std::size_t node = d.rectangle(i).corners[k];
+          if(d.node_valence(node) == 4 || d.is_boundary_node(node)) continue;
+          const auto c = d.corner_point(i, k);
+          const double dist = std::hypot(u - c[0], v - c[1]);
+          if(dist <= locator.preference_radius()) near.push_back({dist, domains.vertex_domain(node)});
+        }
+        std::sort(near.begin(), near.end());
+        if(near.empty() || (near.size() > 1 && near[0].first == near[1].first)) continue; // no choice, or a tie
+        contested += near.size() > 1 ? 1 : 0;
+        EXPECT_EQ(locator.preferred_domain(i, u, v), near[0].second) << "rectangle " << i << " at " << u << ", " << v;
+        ++checked;
+      }
+  }
+  EXPECT_GT(contested, 0u); // points near two singular corners were met
+  std::cout << "cube at 4x the edge length: " << checked << " points near singular corners, " << contested
+            << " near two or more\n";
 }
 
 // A quad bent over both diagonals (a saddle pulled up at two opposite corners) has all its

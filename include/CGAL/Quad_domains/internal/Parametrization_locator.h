@@ -146,25 +146,36 @@ public:
     return best;
   }
 
+  /// The Vertex domain of the singular corner of `r` nearest to (u, v) within
+  /// `preference_radius()`, if any (`Interpolation_domains::none`): a point between two
+  /// singular corners is placed by the chart of the nearer one, whatever the order of the
+  /// rectangle's corners.
+  std::size_t preferred_domain(std::size_t r, double u, double v) const
+  {
+    std::size_t e = Interpolation_domains::none;
+    double nearest = std::numeric_limits<double>::infinity();
+    for(unsigned k = 0; k < 4; ++k) {
+      const std::size_t node = domain_.rectangle(r).corners[k];
+      if(domain_.node_valence(node) == 4 || domain_.is_boundary_node(node) || !domains_[domains_.vertex_domain(node)].is_injective()) continue;
+      const std::array<double, 2> corner = domain_.corner_point(r, k);
+      const double d = std::hypot(u - corner[0], v - corner[1]);
+      if(d <= prefer_radius_ && d < nearest) {
+        nearest = d;
+        e = domains_.vertex_domain(node);
+      }
+    }
+    return e;
+  }
+
+  /// How near a singular corner a point is taken from its Vertex domain, in units.
+  double preference_radius() const { return prefer_radius_; }
+
 private:
   struct Entry
   {
     std::size_t laying;
     std::size_t piece;
   };
-
-  // The Vertex domain of the singular corner of `r` near (u, v), if any.
-  std::size_t preferred_domain(std::size_t r, double u, double v) const
-  {
-    std::size_t e = Interpolation_domains::none;
-    for(unsigned k = 0; k < 4; ++k) {
-      const std::size_t node = domain_.rectangle(r).corners[k];
-      if(domain_.node_valence(node) == 4 || domain_.is_boundary_node(node) || !domains_[domains_.vertex_domain(node)].is_injective()) continue;
-      const std::array<double, 2> corner = domain_.corner_point(r, k);
-      if(std::hypot(u - corner[0], v - corner[1]) <= prefer_radius_) e = domains_.vertex_domain(node);
-    }
-    return e;
-  }
 
   // Lists laying `index` in every cell of every rectangle of its chart that its box, half a
   // unit wider, meets (a point a little outside still finds it, at the nearest point, so that
