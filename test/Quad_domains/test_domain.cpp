@@ -796,6 +796,7 @@ TEST(Remesh, SamplesNearTwoSingularCornersUseTheNearerCornersChart)
         for(unsigned k = 0; k < 4; ++k) {
           const std::size_t node = d.rectangle(i).corners[k];
           if(d.node_valence(node) == 4 || d.is_boundary_node(node)) continue;
+          if(!domains[domains.vertex_domain(node)].is_injective()) continue; // no chart to take samples from
           const auto c = d.corner_point(i, k);
           const double dist = std::hypot(u - c[0], v - c[1]);
           if(dist <= locator.preference_radius()) near.push_back({dist, domains.vertex_domain(node)});
