@@ -213,11 +213,12 @@ void smooth_and_size_again(Quad_domain_result<PolygonMesh>& r, const std::pair<d
 ///     \cgalParamDefault{1e-4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grid_patches}
-///     \cgalParamDescription{whether the patches are mapped by their grids of the input's quads when every
-///       patch is one, as on the input's own layout (`Quad_domains::parametrize_over_quad_domain()`);
-///       that map is the input's own parametrization, which is neither smoothed nor sized again from
-///       (the sizing from the arcs' lengths stands); `false` maps every patch by mean value
-///       coordinates, smoothed and sized twice as on any other layout}
+///     \cgalParamDescription{whether patches that are grids of the input's quads (and whose glued
+///       patches are too) are mapped by their grids (`Quad_domains::parametrize_over_quad_domain()`).
+///       When every patch is one, as on the input's own layout, that map is the input's own
+///       parametrization, which is neither smoothed nor sized again from (the sizing from the arcs'
+///       lengths stands); `false` maps every patch by mean value coordinates, smoothed and sized
+///       twice as on any other layout}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd

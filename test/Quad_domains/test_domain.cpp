@@ -984,7 +984,6 @@ TEST(Sizing, UnmeasuredRectanglesTakeTheirClassesMeans)
   const double l = mean_edge_length(m);
   const auto r = CGAL::simplify_quad_domain(m, QD::parameters::target_edge_length(l));
   ASSERT_TRUE(r.has_domain) << r.domain_error;
-  EXPECT_TRUE(r.parametrization.grid_rectangles.empty());
   const std::vector<double> measured = QD::parametrized_side_lengths(r.domain, r.parametrization, r.simplified_graph);
   std::size_t zero = 0;
   for(double x : measured) zero += x > 0 ? 0 : 1;
@@ -1009,7 +1008,8 @@ TEST(Sizing, UnmeasuredRectanglesTakeTheirClassesMeans)
 // On the input's own layout every patch is a grid of quads, mapped by its grid: sized by the
 // numbers of edges along the sides, every vertex lies on an integer point, so the remesh at the
 // integer points (no unfolding) is the input itself, vertex for vertex. A simplified layout has
-// patches with singular vertices inside, which are no grids: then no patch is mapped by its grid.
+// patches with singular vertices inside, which are no grids: there a rectangle is mapped by its
+// grid when its patch and those glued to it are grids.
 TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
@@ -1046,7 +1046,8 @@ TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
       moved += found ? 0 : 1;
     }
     EXPECT_EQ(moved, 0u);
-    // Simplified, some patches hold singular vertices: all mapped by mean value coordinates.
+    // Simplified, some patches hold singular vertices. A rectangle is mapped by its grid, at
+    // (i w / n, j h / m), when its patch and every patch glued to it are grids.
     Graph simplified = QD::extract_separatrix_graph(m);
     QD::simplify_separatrix_graph(simplified, QD::parameters::max_moves(200));
     QD::Quad_domain ds = QD::make_quad_domain(simplified);
@@ -1054,9 +1055,46 @@ TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
     QD::size_quad_domain(ds, QD::surface_side_lengths(ds, simplified), 1 / (1.1 * l), 1.1 / l);
     const QD::Quad_domain_parametrization ps = QD::parametrize_over_quad_domain(simplified, ds);
     EXPECT_LT(ds.number_of_rectangles(), d.number_of_rectangles());
-    EXPECT_TRUE(ps.grid_rectangles.empty());
+    // A patch is a grid when its quads around each of its vertices are 4 inside, 2 along a side
+    // and 1 at exactly four vertices (its corners): no singular vertex inside, no turn on a side.
+    std::vector<bool> grid(simplified.number_of_patches(), true);
+    std::vector<std::size_t> one_quad(simplified.number_of_patches(), 0);
+    for(auto v : m.vertices()) {
+      std::map<std::size_t, std::size_t> quads; // per patch around v
+      for(auto f : CGAL::faces_around_target(m.halfedge(v), m))
+        if(f != Mesh::null_face()) ++quads[simplified.patch_of_face(f)];
+      const bool inside = quads.size() == 1 && !CGAL::is_border(v, m);
+      for(const auto& [patch, n] : quads) {
+        one_quad[patch] += n == 1 ? 1 : 0;
+        if(n == 3 || n > 4 || (inside && n != 4)) grid[patch] = false;
+      }
+    }
+    for(std::size_t p = 0; p < grid.size(); ++p) grid[p] = grid[p] && one_quad[p] == 4;
+    auto among_grids = [&](std::size_t r) {
+      bool grids = grid[ds.rectangle(r).patch];
+      for(const QD::Domain_side& s : ds.rectangle(r).glued)
+        if(s.rectangle != QD::Quad_domain::none) grids = grids && grid[ds.rectangle(s.rectangle).patch];
+      return grids;
+    };
+    const std::set<std::size_t> listed(ps.grid_rectangles.begin(), ps.grid_rectangles.end());
+    std::size_t expected = 0, off_grid_s = 0;
+    for(std::size_t r = 0; r < ds.number_of_rectangles(); ++r) {
+      expected += among_grids(r) ? 1 : 0;
+      EXPECT_EQ(listed.count(r) == 1, among_grids(r)) << "rectangle " << r;
+    }
+    for(std::size_t v = 0; v < ps.vertex_points.size(); ++v) {
+      const QD::Domain_point& q = ps.vertex_points[v];
+      if(q.rectangle == QD::Quad_domain::none || listed.count(q.rectangle) == 0) continue;
+      const QD::Quad_domain::Rectangle& rect = ds.rectangle(q.rectangle);
+      const double i = q.u * double(simplified.arc(rect.darts[0] / 2).halfedges.size()) / double(rect.size[0]);
+      const double j = q.v * double(simplified.arc(rect.darts[1] / 2).halfedges.size()) / double(rect.size[1]);
+      off_grid_s += std::abs(i - std::round(i)) > 1e-9 || std::abs(j - std::round(j)) > 1e-9 ? 1 : 0;
+    }
+    EXPECT_GT(expected, 0u);
+    EXPECT_LT(expected, ds.number_of_rectangles());
+    EXPECT_EQ(off_grid_s, 0u);
     std::cout << name << ": " << d.number_of_rectangles() << " grids; simplified, " << ds.number_of_rectangles()
-              << " rectangles, by mean value coordinates\n";
+              << " rectangles, " << listed.size() << " of them mapped by their grids\n";
   }
 }
 

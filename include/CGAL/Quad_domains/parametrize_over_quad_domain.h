@@ -17,7 +17,6 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
-#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/boost/graph/properties.h>
 
@@ -55,8 +54,8 @@ struct Quad_domain_parametrization
   std::vector<Domain_point> vertex_points;
   /// The rectangles whose mean value map folded a triangle, mapped by Tutte's barycentric map instead.
   std::vector<std::size_t> fallback_rectangles;
-  /// The rectangles mapped by their grid of the input's quads: all of them when every patch is
-  /// such a grid (the input's own layout), none otherwise.
+  /// The rectangles mapped by their grid of the input's quads: those whose patch and every patch
+  /// glued to it are such grids (all of them on the input's own layout).
   std::vector<std::size_t> grid_rectangles;
 };
 
@@ -101,21 +100,78 @@ std::vector<unsigned> sides_of_vertices(const Patch_mesh& pm, const std::array<t
   return sides;
 }
 
-// Maps the triangulated patch `pm` onto the unit square, `corner[k]` to corner k, by mean value
-// coordinates; by Tutte's barycentric map when that folds or flattens a triangle (`fallback`
+// A border parameterizer for CGAL's fixed-border maps: the border of a patch onto the unit
+// square, corner k to a corner of it (the square may come out turned or mirrored), each side of
+// the rectangle (`even[k]`: from corner k to corner k + 1) either evenly, its vertices at equal
+// steps, or by arc length. A side is placed the same way from its two rectangles, so the map is
+// continuous across it.
+template <class Patch_mesh>
+class Rectangle_border
+{
+  typedef typename Patch_mesh::Vertex_index Vertex;
+  typedef typename Patch_mesh::Halfedge_index Halfedge;
+
+public:
+  Rectangle_border(const std::array<Vertex, 4>& corner, const std::array<bool, 4>& even) : corner_(corner), even_(even) {}
+
+  bool is_border_convex() const { return true; }
+
+  template <class UV_map, class Index_map, class Parameterized_map>
+  Surface_mesh_parameterization::Error_code parameterize(const Patch_mesh& pm, Halfedge border, UV_map uvmap, Index_map,
+                                                         Parameterized_map vpmap) const
+  {
+    typedef typename boost::property_traits<UV_map>::value_type Point_2;
+    Halfedge start = border;
+    for(Halfedge h : CGAL::halfedges_around_face(border, pm))
+      if(pm.source(h) == corner_[0]) start = h;
+    if(pm.source(start) != corner_[0]) return Surface_mesh_parameterization::ERROR_NON_CONVEX_BORDER;
+    // The walk meets the corners in the order 0, 1, 2, 3 or 0, 3, 2, 1; walked side s is then
+    // the rectangle's side s or 3 - s.
+    std::vector<std::vector<Halfedge>> walked(1);
+    for(Halfedge h : CGAL::halfedges_around_face(start, pm)) {
+      walked.back().push_back(h);
+      if(std::find(corner_.begin(), corner_.end(), pm.target(h)) != corner_.end() && pm.target(h) != corner_[0])
+        walked.emplace_back();
+    }
+    if(walked.size() != 4 || walked[3].empty()) return Surface_mesh_parameterization::ERROR_NON_CONVEX_BORDER;
+    const bool forward = pm.target(walked[0].back()) == corner_[1];
+    for(std::size_t s = 0; s < 4; ++s) {
+      const bool even = even_[forward ? s : 3 - s];
+      std::vector<double> at(1, 0.0); // per vertex of the side, its distance from the side's start
+      for(Halfedge h : walked[s])
+        at.push_back(at.back() + (even ? 1.0 : std::sqrt(CGAL::to_double(CGAL::squared_distance(pm.point(pm.source(h)), pm.point(pm.target(h)))))));
+      const bool by_count = !(at.back() > 0);
+      for(std::size_t i = 0; i < walked[s].size(); ++i) {
+        const double t = by_count ? double(i) / double(walked[s].size()) : at[i] / at.back();
+        const double x = s == 0 ? t : s == 1 ? 1.0 : s == 2 ? 1.0 - t : 0.0;
+        const double y = s == 0 ? 0.0 : s == 1 ? t : s == 2 ? 1.0 : 1.0 - t;
+        put(uvmap, pm.source(walked[s][i]), Point_2(x, y));
+        put(vpmap, pm.source(walked[s][i]), true);
+      }
+    }
+    return Surface_mesh_parameterization::OK;
+  }
+
+private:
+  std::array<Vertex, 4> corner_;
+  std::array<bool, 4> even_;
+};
+
+// Maps the triangulated patch `pm` onto the unit square, `corner[k]` to corner k, its sides as
+// `even` says (Rectangle_border), by mean value coordinates; by Tutte's barycentric map when that folds or flattens a triangle (`fallback`
 // set), other than those with three corners on one side (`sides`), which are flat in any such
 // map, or when a triangle of the patch has zero area in 3D. Both solve with a sparse LU factorization: CGAL's default iterative solver does not
 // always converge. Throws `std::runtime_error` with `what` and CGAL's reason when both fail.
 template <class Patch_mesh, class UV_map>
 void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::Vertex_index, 4>& corner,
-                         typename Patch_mesh::Halfedge_index border, const std::vector<unsigned>& sides, UV_map uvmap,
-                         bool& fallback, const std::string& what)
+                         const std::array<bool, 4>& even, typename Patch_mesh::Halfedge_index border,
+                         const std::vector<unsigned>& sides, UV_map uvmap, bool& fallback, const std::string& what)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   typedef typename CGAL::Eigen_sparse_matrix<double>::EigenType Eigen_matrix;
   typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen_matrix, Eigen::COLAMDOrdering<int>>> Solver;
-  typedef SMP::Square_border_arc_length_parameterizer_3<Patch_mesh> Border;
-  const Border square(corner[0], corner[1], corner[2], corner[3]);
+  typedef Rectangle_border<Patch_mesh> Border;
+  const Border square(corner, even);
   // Every triangle counter-clockwise in the frame of corners 0, 1 and 3.
   auto one_to_one = [&]() {
     const auto o = uvmap[corner[0]], x = uvmap[corner[1]], y = uvmap[corner[3]];
@@ -190,7 +246,7 @@ std::unordered_map<std::size_t, std::array<double, 2>> grid_of_patch(const Separ
   return unit;
 }
 
-// grid_of_patch() of every rectangle of `domain`, or nothing when a patch is not a grid.
+// grid_of_patch() of every rectangle of `domain` (empty for a patch that is not a grid).
 template <class PolygonMesh>
 std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids_of_patches(const Separatrix_graph<PolygonMesh>& graph,
                                                                                     const Quad_domain& domain)
@@ -198,10 +254,8 @@ std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids_of_pat
   std::vector<std::size_t> patch_faces(graph.number_of_patches(), 0);
   for(auto f : faces(graph.mesh())) ++patch_faces[graph.patch_of_face(f)];
   std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids;
-  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
     grids.push_back(grid_of_patch(graph, domain.rectangle(r), patch_faces[domain.rectangle(r).patch]));
-    if(grids.back().empty()) return {};
-  }
   return grids;
 }
 
@@ -214,15 +268,18 @@ std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids_of_pat
 template <class PolygonMesh>
 bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain)
 {
-  return domain.number_of_rectangles() > 0 && !internal::grids_of_patches(graph, domain).empty();
+  const auto grids = internal::grids_of_patches(graph, domain);
+  return !grids.empty() && std::none_of(grids.begin(), grids.end(), [](const auto& g) { return g.empty(); });
 }
 
 /// \ingroup PkgQuadDomainsRef
-/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized): when
-/// every patch is a grid of the input's quads (no singular vertex inside, as on the input's own
-/// layout), each by its grid, evenly along each side (`Quad_domain_parametrization::grid_rectangles`);
-/// otherwise each patch by mean value coordinates with its border by arc length, or by Tutte's
-/// barycentric map where those fold a triangle (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
+/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized). A side
+/// is placed evenly when every patch along it is a grid of the input's quads (no singular vertex
+/// inside, as on the input's own layout), by arc length otherwise. A grid whose four sides are
+/// even is mapped by its grid (`Quad_domain_parametrization::grid_rectangles`: all of them on the
+/// input's own layout); every other patch by mean value coordinates with its border so placed,
+/// or by Tutte's barycentric map where those fold a triangle
+/// (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
 /// patch when it is not a disk with its four corners on its border.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
@@ -232,8 +289,9 @@ bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Qua
 ///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grid_patches}
-///     \cgalParamDescription{whether the patches are mapped by their grids of the input's quads when
-///       every patch is one; `false` maps every patch by mean value coordinates (the paper's single-patch map)}
+///     \cgalParamDescription{whether patches that are grids of the input's quads are mapped by their
+///       grids, with their sides placed evenly; `false` maps every patch by mean value coordinates,
+///       its border by arc length (the paper's single-patch map)}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
@@ -280,11 +338,19 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   for(face_descriptor f : faces(mesh)) faces_of_patch[graph.patch_of_face(f)].push_back(f);
   std::vector<std::size_t> local(index.halfedge_bound(), none); // wedge root -> patch mesh vertex
 
-  // Grids only when every patch is one (the input's own layout): a side's points are shared by
-  // its two rectangles, and a grid places them evenly where the other map would by arc length.
-  std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids;
+  // A side's points are shared by its two rectangles, so each side is placed one way from both:
+  // evenly, as a grid places it, when every patch along it is a grid; by arc length otherwise.
+  // A grid is mapped by its grid when its four sides are even; else like any other patch.
+  std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids(domain.number_of_rectangles());
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true))
     grids = internal::grids_of_patches(graph, domain);
+  std::vector<bool> even_arc(graph.number_of_arcs(), true);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k)
+      if(grids[r].empty()) even_arc[domain.rectangle(r).darts[k] / 2] = false;
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k)
+      if(!even_arc[domain.rectangle(r).darts[k] / 2]) grids[r].clear();
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
     std::ostringstream name;
@@ -331,7 +397,7 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
       if(!pm.is_border(c)) throw std::runtime_error(name.str() + ": a corner is not on the patch's border");
     const std::vector<unsigned> sides = internal::sides_of_vertices(pm, corner, border);
     auto uvmap = pm.template add_property_map<Patch_vertex, Point_2>("v:uv").first;
-    if(!grids.empty()) {
+    if(!grids[r].empty()) {
       for(Patch_vertex v : pm.vertices()) {
         const std::array<double, 2>& uv = grids[r].at(global[std::size_t(v)]);
         uvmap[v] = Point_2(uv[0], uv[1]);
@@ -339,7 +405,9 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
       result.grid_rectangles.push_back(r);
     } else {
       bool fallback = false;
-      internal::map_patch_to_square(pm, corner, border, sides, uvmap, fallback, name.str());
+      std::array<bool, 4> even;
+      for(unsigned k = 0; k < 4; ++k) even[k] = even_arc[rect.darts[k] / 2];
+      internal::map_patch_to_square(pm, corner, even, border, sides, uvmap, fallback, name.str());
       if(fallback) result.fallback_rectangles.push_back(r);
     }
 
