@@ -889,7 +889,7 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
     os << "  parametrization: every patch is a grid of the input's quads, each mapped by its grid (the input's own map: not smoothed)\n";
   else if(!r.parametrization.grid_rectangles.empty())
     os << "  parametrization: " << r.parametrization.grid_rectangles.size() << " of " << r.domain.number_of_rectangles()
-       << " rectangles mapped by their grids of the input's quads (grids whose glued patches are grids too)\n";
+       << " rectangles mapped by their grids of the input's quads (strips of grids that no cycle changed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: " << fit_name(r.sizing.fit) << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
      << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";

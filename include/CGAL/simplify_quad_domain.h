@@ -213,8 +213,8 @@ void smooth_and_size_again(Quad_domain_result<PolygonMesh>& r, const std::pair<d
 ///     \cgalParamDefault{1e-4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grid_patches}
-///     \cgalParamDescription{whether patches that are grids of the input's quads (and whose glued
-///       patches are too) are mapped by their grids (`Quad_domains::parametrize_over_quad_domain()`).
+///     \cgalParamDescription{whether patches that are grids of the input's quads (where their classes
+///       of sides pass through grids alone) are mapped by their grids (`Quad_domains::parametrize_over_quad_domain()`).
 ///       When every patch is one, as on the input's own layout, that map is the input's own
 ///       parametrization, which is neither smoothed nor sized again from (the sizing from the arcs'
 ///       lengths stands); `false` maps every patch by mean value coordinates, smoothed and sized

@@ -1005,20 +1005,119 @@ TEST(Sizing, UnmeasuredRectanglesTakeTheirClassesMeans)
             << " quads, remesh " << r.remesh.number_of_faces() << " quads, mean edge " << ratio << " times the target\n";
 }
 
-// On the input's own layout every patch is a grid of quads, mapped by its grid: sized by the
+// The quads of the rectangles `listed` whose four corners, taken in the rectangle of their
+// patch, are not an axis-aligned rectangle there, as a grid map makes each quad.
+std::size_t quads_off_grid(const Graph& g, const QD::Quad_domain& d, const QD::Quad_domain_parametrization& p,
+                           const std::set<std::size_t>& listed)
+{
+  const QD::Interpolation_domains domains(d);
+  std::map<std::size_t, std::size_t> rectangle_of_patch;
+  for(std::size_t r = 0; r < d.number_of_rectangles(); ++r) rectangle_of_patch[d.rectangle(r).patch] = r;
+  const Mesh& m = g.mesh();
+  std::size_t off = 0;
+  for(auto f : m.faces()) {
+    const std::size_t r = rectangle_of_patch.at(g.patch_of_face(f));
+    if(listed.count(r) == 0) continue;
+    std::vector<QD::Domain_point> q;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      for(const QD::Domain_point& e : domains.equivalents(p.vertex_points[g.indices()(v)]))
+        if(e.rectangle == r) q.push_back(e);
+    if(q.size() != 4) { // a corner twice in its own rectangle (glued to itself): not judged
+      continue;
+    }
+    const double eps = 1e-9 * double(1 + std::max(d.rectangle(r).size[0], d.rectangle(r).size[1]));
+    auto same = [eps](double a, double b) { return std::abs(a - b) <= eps; };
+    const bool u_first = same(q[0].v, q[1].v) && same(q[2].v, q[3].v) && same(q[1].u, q[2].u) && same(q[3].u, q[0].u);
+    const bool v_first = same(q[0].u, q[1].u) && same(q[2].u, q[3].u) && same(q[1].v, q[2].v) && same(q[3].v, q[0].v);
+    off += u_first || v_first ? 0 : 1;
+  }
+  return off;
+}
+
+// On a simplified layout some patches hold singular vertices, which are no grids: a rectangle
+// is mapped by its grid (each quad onto an axis-aligned rectangle) when every rectangle with a
+// side in its two classes of sides is a grid (re-derived here: grids by counting quads around vertices, classes
+// by joining opposite and glued sides). Returns how many are.
+std::size_t expect_grid_maps_where_classes_are_grids(const std::string& name, const Mesh& m, std::size_t max_moves)
+{
+  Graph simplified = QD::extract_separatrix_graph(m);
+  QD::simplify_separatrix_graph(simplified, QD::parameters::max_moves(max_moves));
+  QD::Quad_domain ds = QD::make_quad_domain(simplified);
+  const double l = mean_edge_length(m);
+  QD::size_quad_domain(ds, QD::surface_side_lengths(ds, simplified), 1 / (1.1 * l), 1.1 / l);
+  const QD::Quad_domain_parametrization ps = QD::parametrize_over_quad_domain(simplified, ds);
+  // A patch is a grid when its quads around each of its vertices are 4 inside, 2 along a side
+  // and 1 at exactly four vertices (its corners): no singular vertex inside, no turn on a side.
+  std::vector<bool> grid(simplified.number_of_patches(), true);
+  std::vector<std::size_t> one_quad(simplified.number_of_patches(), 0);
+  for(auto v : m.vertices()) {
+    std::map<std::size_t, std::size_t> quads; // per patch around v
+    for(auto f : CGAL::faces_around_target(m.halfedge(v), m))
+      if(f != Mesh::null_face()) ++quads[simplified.patch_of_face(f)];
+    const bool inside = quads.size() == 1 && !CGAL::is_border(v, m);
+    for(const auto& [patch, n] : quads) {
+      one_quad[patch] += n == 1 ? 1 : 0;
+      if(n == 3 || n > 4 || (inside && n != 4)) grid[patch] = false;
+    }
+  }
+  for(std::size_t p = 0; p < grid.size(); ++p) grid[p] = grid[p] && one_quad[p] == 4;
+  // The classes of sides, side 4 r + k: opposite sides of a rectangle, and glued sides.
+  std::vector<std::size_t> parent(4 * ds.number_of_rectangles());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for(std::size_t r = 0; r < ds.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) {
+      const QD::Domain_side& s = ds.rectangle(r).glued[k];
+      parent[find(4 * r + k)] = find(4 * r + (k + 2) % 4);
+      if(s.rectangle != QD::Quad_domain::none) parent[find(4 * r + k)] = find(4 * s.rectangle + s.side);
+    }
+  std::vector<bool> class_of_grids(parent.size(), true);
+  for(std::size_t r = 0; r < ds.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) class_of_grids[find(4 * r + k)] = class_of_grids[find(4 * r + k)] && grid[ds.rectangle(r).patch];
+  auto among_grids = [&](std::size_t r) { return class_of_grids[find(4 * r)] && class_of_grids[find(4 * r + 1)]; };
+  const std::set<std::size_t> listed(ps.grid_rectangles.begin(), ps.grid_rectangles.end());
+  std::size_t expected = 0;
+  for(std::size_t r = 0; r < ds.number_of_rectangles(); ++r) {
+    expected += among_grids(r) ? 1 : 0;
+    EXPECT_EQ(listed.count(r) == 1, among_grids(r)) << "rectangle " << r;
+  }
+  EXPECT_EQ(quads_off_grid(simplified, ds, ps, listed), 0u);
+  std::cout << name << ", simplified (" << max_moves << " moves): " << ds.number_of_rectangles()
+            << " rectangles, " << listed.size() << " of them mapped by their grids\n";
+  return expected;
+}
+
+// A cycle or two on an artist mesh leaves many of its classes of sides (strips of grids)
+// untouched: those are mapped by their grids (scorpion: 510 of 880 rectangles after 200 moves).
+// On fandisk every class meets a changed patch: none is.
+TEST(Parametrization, SimplifiedLayoutsMapByGridsTheClassesOfGrids)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* name : {"scorpion_quad.obj", "snail_quad.obj"}) {
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / ".." / "wild" / name).string(), m).has_errors());
+    const std::size_t grids = expect_grid_maps_where_classes_are_grids(name, m, 200);
+    EXPECT_GT(grids, 0u);
+    EXPECT_LT(grids, QD::make_quad_domain(QD::extract_separatrix_graph(m)).number_of_rectangles());
+  }
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / "fandisk_quad.off").string(), m).has_errors());
+  expect_grid_maps_where_classes_are_grids("fandisk_quad.off", m, 200);
+}
+
+// On the input's own layout every patch is a grid of quads, mapped by its grid: each quad onto
+// an axis-aligned rectangle, the columns and rows at the mean arc-length fractions of their
+// class's sides. Where every edge has one length (a cube, a flat grid with a hole), sized by the
 // numbers of edges along the sides, every vertex lies on an integer point, so the remesh at the
-// integer points (no unfolding) is the input itself, vertex for vertex. A simplified layout has
-// patches with singular vertices inside, which are no grids: there a rectangle is mapped by its
-// grid when its patch and those glued to it are grids.
+// integer points (no unfolding) is the input itself, vertex for vertex.
 TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
-  for(const char* name : {"fandisk_quad.off", "drillhole_quad.off"}) {
-    SCOPED_TRACE(name);
-    Mesh m;
-    ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / name).string(), m).has_errors());
-    const Graph g = QD::extract_separatrix_graph(m);
-    QD::Quad_domain d = QD::make_quad_domain(g);
+  auto map_by_counts = [](const Graph& g, QD::Quad_domain& d) {
     std::vector<double> edges(4 * d.number_of_rectangles());
     for(std::size_t r = 0; r < d.number_of_rectangles(); ++r)
       for(unsigned k = 0; k < 4; ++k) edges[4 * r + k] = double(g.arc(d.rectangle(r).darts[k] / 2).halfedges.size());
@@ -1026,6 +1125,36 @@ TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
     const QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(g, d);
     EXPECT_EQ(p.grid_rectangles.size(), d.number_of_rectangles());
     EXPECT_TRUE(p.fallback_rectangles.empty());
+    const std::set<std::size_t> all(p.grid_rectangles.begin(), p.grid_rectangles.end());
+    EXPECT_EQ(quads_off_grid(g, d, p, all), 0u);
+    const auto counts = laid_folded_and_flat(QD::Interpolation_domains(d), p);
+    EXPECT_EQ(counts[0] + counts[1] + counts[2], 0u);
+    return p;
+  };
+  for(const char* name : {"fandisk_quad.off", "drillhole_quad.off"}) {
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / name).string(), m).has_errors());
+    const Graph g = QD::extract_separatrix_graph(m);
+    QD::Quad_domain d = QD::make_quad_domain(g);
+    map_by_counts(g, d);
+    // The check sees a map that is no grid map: mean value coordinates, every side by arc length.
+    const QD::Quad_domain_parametrization mvc = QD::parametrize_over_quad_domain(g, d, QD::parameters::grid_patches(false));
+    std::set<std::size_t> all;
+    for(std::size_t r = 0; r < d.number_of_rectangles(); ++r) all.insert(r);
+    const std::size_t off = quads_off_grid(g, d, mvc, all);
+    EXPECT_GT(off, 0u);
+    std::cout << name << ": " << d.number_of_rectangles() << " grids; by mean value coordinates " << off << " of "
+              << m.number_of_faces() << " quads are off the grid\n";
+  }
+  for(int shape = 0; shape < 2; ++shape) {
+    SCOPED_TRACE(shape == 0 ? "cube" : "grid with a hole");
+    Mesh m;
+    if(shape == 0) QD::make_twisted_cube(6, 0, m);
+    else QD::make_quad_grid(9, 7, {{4, 3}}, m);
+    const Graph g = QD::extract_separatrix_graph(m);
+    QD::Quad_domain d = QD::make_quad_domain(g);
+    const QD::Quad_domain_parametrization p = map_by_counts(g, d);
     std::size_t off_grid = 0;
     for(const QD::Domain_point& q : p.vertex_points)
       off_grid += std::abs(q.u - std::round(q.u)) > 1e-12 || std::abs(q.v - std::round(q.v)) > 1e-12 ? 1 : 0;
@@ -1046,55 +1175,6 @@ TEST(Parametrization, GridPatchesAreMappedByTheirGrid)
       moved += found ? 0 : 1;
     }
     EXPECT_EQ(moved, 0u);
-    // Simplified, some patches hold singular vertices. A rectangle is mapped by its grid, at
-    // (i w / n, j h / m), when its patch and every patch glued to it are grids.
-    Graph simplified = QD::extract_separatrix_graph(m);
-    QD::simplify_separatrix_graph(simplified, QD::parameters::max_moves(200));
-    QD::Quad_domain ds = QD::make_quad_domain(simplified);
-    const double l = mean_edge_length(m);
-    QD::size_quad_domain(ds, QD::surface_side_lengths(ds, simplified), 1 / (1.1 * l), 1.1 / l);
-    const QD::Quad_domain_parametrization ps = QD::parametrize_over_quad_domain(simplified, ds);
-    EXPECT_LT(ds.number_of_rectangles(), d.number_of_rectangles());
-    // A patch is a grid when its quads around each of its vertices are 4 inside, 2 along a side
-    // and 1 at exactly four vertices (its corners): no singular vertex inside, no turn on a side.
-    std::vector<bool> grid(simplified.number_of_patches(), true);
-    std::vector<std::size_t> one_quad(simplified.number_of_patches(), 0);
-    for(auto v : m.vertices()) {
-      std::map<std::size_t, std::size_t> quads; // per patch around v
-      for(auto f : CGAL::faces_around_target(m.halfedge(v), m))
-        if(f != Mesh::null_face()) ++quads[simplified.patch_of_face(f)];
-      const bool inside = quads.size() == 1 && !CGAL::is_border(v, m);
-      for(const auto& [patch, n] : quads) {
-        one_quad[patch] += n == 1 ? 1 : 0;
-        if(n == 3 || n > 4 || (inside && n != 4)) grid[patch] = false;
-      }
-    }
-    for(std::size_t p = 0; p < grid.size(); ++p) grid[p] = grid[p] && one_quad[p] == 4;
-    auto among_grids = [&](std::size_t r) {
-      bool grids = grid[ds.rectangle(r).patch];
-      for(const QD::Domain_side& s : ds.rectangle(r).glued)
-        if(s.rectangle != QD::Quad_domain::none) grids = grids && grid[ds.rectangle(s.rectangle).patch];
-      return grids;
-    };
-    const std::set<std::size_t> listed(ps.grid_rectangles.begin(), ps.grid_rectangles.end());
-    std::size_t expected = 0, off_grid_s = 0;
-    for(std::size_t r = 0; r < ds.number_of_rectangles(); ++r) {
-      expected += among_grids(r) ? 1 : 0;
-      EXPECT_EQ(listed.count(r) == 1, among_grids(r)) << "rectangle " << r;
-    }
-    for(std::size_t v = 0; v < ps.vertex_points.size(); ++v) {
-      const QD::Domain_point& q = ps.vertex_points[v];
-      if(q.rectangle == QD::Quad_domain::none || listed.count(q.rectangle) == 0) continue;
-      const QD::Quad_domain::Rectangle& rect = ds.rectangle(q.rectangle);
-      const double i = q.u * double(simplified.arc(rect.darts[0] / 2).halfedges.size()) / double(rect.size[0]);
-      const double j = q.v * double(simplified.arc(rect.darts[1] / 2).halfedges.size()) / double(rect.size[1]);
-      off_grid_s += std::abs(i - std::round(i)) > 1e-9 || std::abs(j - std::round(j)) > 1e-9 ? 1 : 0;
-    }
-    EXPECT_GT(expected, 0u);
-    EXPECT_LT(expected, ds.number_of_rectangles());
-    EXPECT_EQ(off_grid_s, 0u);
-    std::cout << name << ": " << d.number_of_rectangles() << " grids; simplified, " << ds.number_of_rectangles()
-              << " rectangles, " << listed.size() << " of them mapped by their grids\n";
   }
 }
 

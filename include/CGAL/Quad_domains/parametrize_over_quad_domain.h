@@ -54,8 +54,8 @@ struct Quad_domain_parametrization
   std::vector<Domain_point> vertex_points;
   /// The rectangles whose mean value map folded a triangle, mapped by Tutte's barycentric map instead.
   std::vector<std::size_t> fallback_rectangles;
-  /// The rectangles mapped by their grid of the input's quads: those whose patch and every patch
-  /// glued to it are such grids (all of them on the input's own layout).
+  /// The rectangles mapped by their grid of the input's quads: those whose two classes of sides
+  /// pass through such grids alone (all of them on the input's own layout).
   std::vector<std::size_t> grid_rectangles;
 };
 
@@ -101,10 +101,10 @@ std::vector<unsigned> sides_of_vertices(const Patch_mesh& pm, const std::array<t
 }
 
 // A border parameterizer for CGAL's fixed-border maps: the border of a patch onto the unit
-// square, corner k to a corner of it (the square may come out turned or mirrored), each side of
-// the rectangle (`even[k]`: from corner k to corner k + 1) either evenly, its vertices at equal
-// steps, or by arc length. A side is placed the same way from its two rectangles, so the map is
-// continuous across it.
+// square, corner k to a corner of it (the square may come out turned or mirrored). Side k of the
+// rectangle (from corner k to corner k + 1) puts its vertex i from corner k at `at[k][i]` of its
+// length, or, with `at[k]` empty, at its arc length. A side is placed the same way from its two
+// rectangles, so the map is continuous across it.
 template <class Patch_mesh>
 class Rectangle_border
 {
@@ -112,7 +112,7 @@ class Rectangle_border
   typedef typename Patch_mesh::Halfedge_index Halfedge;
 
 public:
-  Rectangle_border(const std::array<Vertex, 4>& corner, const std::array<bool, 4>& even) : corner_(corner), even_(even) {}
+  Rectangle_border(const std::array<Vertex, 4>& corner, const std::array<std::vector<double>, 4>& at) : corner_(corner), at_(at) {}
 
   bool is_border_convex() const { return true; }
 
@@ -126,7 +126,7 @@ public:
       if(pm.source(h) == corner_[0]) start = h;
     if(pm.source(start) != corner_[0]) return Surface_mesh_parameterization::ERROR_NON_CONVEX_BORDER;
     // The walk meets the corners in the order 0, 1, 2, 3 or 0, 3, 2, 1; walked side s is then
-    // the rectangle's side s or 3 - s.
+    // the rectangle's side s, or side 3 - s backwards.
     std::vector<std::vector<Halfedge>> walked(1);
     for(Halfedge h : CGAL::halfedges_around_face(start, pm)) {
       walked.back().push_back(h);
@@ -136,13 +136,14 @@ public:
     if(walked.size() != 4 || walked[3].empty()) return Surface_mesh_parameterization::ERROR_NON_CONVEX_BORDER;
     const bool forward = pm.target(walked[0].back()) == corner_[1];
     for(std::size_t s = 0; s < 4; ++s) {
-      const bool even = even_[forward ? s : 3 - s];
-      std::vector<double> at(1, 0.0); // per vertex of the side, its distance from the side's start
+      const std::size_t n = walked[s].size();
+      const std::vector<double>& at = at_[forward ? s : 3 - s];
+      std::vector<double> length(1, 0.0); // per vertex of the walked side, its distance from the side's start
       for(Halfedge h : walked[s])
-        at.push_back(at.back() + (even ? 1.0 : std::sqrt(CGAL::to_double(CGAL::squared_distance(pm.point(pm.source(h)), pm.point(pm.target(h)))))));
-      const bool by_count = !(at.back() > 0);
-      for(std::size_t i = 0; i < walked[s].size(); ++i) {
-        const double t = by_count ? double(i) / double(walked[s].size()) : at[i] / at.back();
+        length.push_back(length.back() + std::sqrt(CGAL::to_double(CGAL::squared_distance(pm.point(pm.source(h)), pm.point(pm.target(h))))));
+      for(std::size_t i = 0; i < n; ++i) {
+        const double t = at.size() == n + 1 ? (forward ? at[i] : 1.0 - at[n - i])
+                         : length.back() > 0 ? length[i] / length.back() : double(i) / double(n);
         const double x = s == 0 ? t : s == 1 ? 1.0 : s == 2 ? 1.0 - t : 0.0;
         const double y = s == 0 ? 0.0 : s == 1 ? t : s == 2 ? 1.0 : 1.0 - t;
         put(uvmap, pm.source(walked[s][i]), Point_2(x, y));
@@ -154,24 +155,24 @@ public:
 
 private:
   std::array<Vertex, 4> corner_;
-  std::array<bool, 4> even_;
+  std::array<std::vector<double>, 4> at_;
 };
 
 // Maps the triangulated patch `pm` onto the unit square, `corner[k]` to corner k, its sides as
-// `even` says (Rectangle_border), by mean value coordinates; by Tutte's barycentric map when that folds or flattens a triangle (`fallback`
+// `at` says (Rectangle_border), by mean value coordinates; by Tutte's barycentric map when that folds or flattens a triangle (`fallback`
 // set), other than those with three corners on one side (`sides`), which are flat in any such
 // map, or when a triangle of the patch has zero area in 3D. Both solve with a sparse LU factorization: CGAL's default iterative solver does not
 // always converge. Throws `std::runtime_error` with `what` and CGAL's reason when both fail.
 template <class Patch_mesh, class UV_map>
 void map_patch_to_square(Patch_mesh& pm, const std::array<typename Patch_mesh::Vertex_index, 4>& corner,
-                         const std::array<bool, 4>& even, typename Patch_mesh::Halfedge_index border,
+                         const std::array<std::vector<double>, 4>& at, typename Patch_mesh::Halfedge_index border,
                          const std::vector<unsigned>& sides, UV_map uvmap, bool& fallback, const std::string& what)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   typedef typename CGAL::Eigen_sparse_matrix<double>::EigenType Eigen_matrix;
   typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen_matrix, Eigen::COLAMDOrdering<int>>> Solver;
   typedef Rectangle_border<Patch_mesh> Border;
-  const Border square(corner, even);
+  const Border square(corner, at);
   // Every triangle counter-clockwise in the frame of corners 0, 1 and 3.
   auto one_to_one = [&]() {
     const auto o = uvmap[corner[0]], x = uvmap[corner[1]], y = uvmap[corner[3]];
@@ -259,6 +260,82 @@ std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids_of_pat
   return grids;
 }
 
+// Per arc, where the vertices of its sides go (fractions of its length from its source, per
+// vertex in the arc's order), for the arcs of the classes `grid_class` marks: there every side
+// has the same number of edges (grids' sides), and vertex i goes to the mean over the class's
+// sides of their arc-length fractions at vertex i, the sides turned alike (a rectangle's opposite
+// sides run the same way, a grid's columns across it). A side's own arc length would shear a
+// strip whose two long sides differ (an inner and an outer curve); equal steps would ignore how
+// the edges' lengths vary along the strip. Evenly for a class whose sides cannot be turned alike
+// or differ in number of edges; empty for the other arcs (by arc length).
+template <class PolygonMesh, class VertexPointMap>
+std::vector<std::vector<double>> class_positions(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
+                                                 const std::vector<bool>& grid_class, const VertexPointMap& vpm)
+{
+  typedef Separatrix_graph<PolygonMesh> Graph;
+  const PolygonMesh& mesh = graph.mesh();
+  const std::size_t arcs = graph.number_of_arcs();
+  std::vector<std::vector<double>> fraction(arcs);
+  std::vector<std::size_t> class_of_arc(arcs, Quad_domain::none);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) class_of_arc[domain.rectangle(r).darts[k] / 2] = domain.side_class({r, k});
+  for(std::size_t a = 0; a < arcs; ++a) {
+    if(class_of_arc[a] == Quad_domain::none || !grid_class[class_of_arc[a]]) continue;
+    std::vector<double>& f = fraction[a];
+    f.assign(1, 0.0);
+    for(auto h : graph.arc(a).halfedges)
+      f.push_back(f.back() + std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, mesh)), get(vpm, target(h, mesh))))));
+    const double total = f.back();
+    for(std::size_t i = 0; i < f.size(); ++i) f[i] = total > 0 ? f[i] / total : double(i) / double(f.size() - 1);
+  }
+  // Pairs of arcs that are opposite sides of a rectangle, and whether they run alike (+1): along
+  // u, side 0 runs as its dart and side 2 against it; along v, side 1 as its dart, side 3 against.
+  std::vector<std::vector<std::pair<std::size_t, int>>> turned_alike(arcs);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 2; ++k) {
+      const std::size_t d0 = domain.rectangle(r).darts[k], d2 = domain.rectangle(r).darts[k + 2];
+      const int relation = (Graph::is_forward_dart(d0) ? 1 : -1) * (Graph::is_forward_dart(d2) ? -1 : 1);
+      turned_alike[d0 / 2].emplace_back(d2 / 2, relation);
+      turned_alike[d2 / 2].emplace_back(d0 / 2, relation);
+    }
+  std::vector<int> sign(arcs, 0); // per arc, +1 or -1: whether it runs as its class's first arc
+  std::vector<std::vector<double>> position(arcs);
+  for(std::size_t a0 = 0; a0 < arcs; ++a0) {
+    if(fraction[a0].empty() || sign[a0] != 0) continue;
+    // The arcs joined to a0 (its class), each turned as a0 runs.
+    std::vector<std::size_t> members, stack(1, a0);
+    bool consistent = true;
+    sign[a0] = 1;
+    while(!stack.empty()) {
+      const std::size_t a = stack.back();
+      stack.pop_back();
+      members.push_back(a);
+      for(const auto& [b, relation] : turned_alike[a]) {
+        consistent = consistent && fraction[b].size() == fraction[a].size();
+        if(sign[b] == 0) {
+          sign[b] = sign[a] * relation;
+          stack.push_back(b);
+        } else {
+          consistent = consistent && sign[b] == sign[a] * relation;
+        }
+      }
+    }
+    const std::size_t n = fraction[a0].size() - 1;
+    std::vector<double> mean(n + 1, 0.0);
+    for(std::size_t i = 0; i <= n && consistent; ++i) {
+      for(std::size_t a : members) mean[i] += sign[a] > 0 ? fraction[a][i] : 1.0 - fraction[a][n - i];
+      mean[i] /= double(members.size());
+    }
+    for(std::size_t a : members) {
+      const std::size_t m = fraction[a].size() - 1;
+      position[a].resize(m + 1);
+      for(std::size_t i = 0; i <= m; ++i)
+        position[a][i] = !consistent ? double(i) / double(m) : sign[a] > 0 ? mean[i] : 1.0 - mean[n - i];
+    }
+  }
+  return position;
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
@@ -273,12 +350,13 @@ bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Qua
 }
 
 /// \ingroup PkgQuadDomainsRef
-/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized). A side
-/// is placed evenly when every patch along it is a grid of the input's quads (no singular vertex
-/// inside, as on the input's own layout), by arc length otherwise. A grid whose four sides are
-/// even is mapped by its grid (`Quad_domain_parametrization::grid_rectangles`: all of them on the
-/// input's own layout); every other patch by mean value coordinates with its border so placed,
-/// or by Tutte's barycentric map where those fold a triangle
+/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized). The
+/// sides of a class of sides (`Quad_domain::side_class()`) are placed evenly when every rectangle
+/// with a side in it is a grid of the input's quads (no singular vertex inside, as every patch of
+/// the input's own layout), by arc length otherwise. A grid whose two classes are even is mapped
+/// by its grid (`Quad_domain_parametrization::grid_rectangles`: all of them on the input's own
+/// layout); every other patch by mean value coordinates with its border so placed, or by Tutte's
+/// barycentric map where those fold a triangle
 /// (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
 /// patch when it is not a disk with its four corners on its border.
 /// \cgalNamedParamsBegin
@@ -290,8 +368,9 @@ bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Qua
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grid_patches}
 ///     \cgalParamDescription{whether patches that are grids of the input's quads are mapped by their
-///       grids, with their sides placed evenly; `false` maps every patch by mean value coordinates,
-///       its border by arc length (the paper's single-patch map)}
+///       grids where their classes of sides pass through grids alone, those sides placed evenly;
+///       `false` maps every patch by mean value coordinates, its border by arc length (the paper's
+///       single-patch map)}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
@@ -338,19 +417,31 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   for(face_descriptor f : faces(mesh)) faces_of_patch[graph.patch_of_face(f)].push_back(f);
   std::vector<std::size_t> local(index.halfedge_bound(), none); // wedge root -> patch mesh vertex
 
-  // A side's points are shared by its two rectangles, so each side is placed one way from both:
-  // evenly, as a grid places it, when every patch along it is a grid; by arc length otherwise.
-  // A grid is mapped by its grid when its four sides are even; else like any other patch.
+  // A side's points are shared by its two rectangles, so each side is placed one way from both,
+  // and a rectangle's opposite sides alike (else the map shears it): per class of sides (Sec.
+  // 4.6), where every rectangle with a side in it is a grid, at the class's mean arc-length
+  // fractions (class_positions()); by arc length otherwise. A grid is mapped by its grid, at
+  // those fractions, when both its classes are such; else like any other patch.
   std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids(domain.number_of_rectangles());
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true))
     grids = internal::grids_of_patches(graph, domain);
-  std::vector<bool> even_arc(graph.number_of_arcs(), true);
+  std::vector<bool> grid_class(domain.number_of_side_classes(), true);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
-    for(unsigned k = 0; k < 4; ++k)
-      if(grids[r].empty()) even_arc[domain.rectangle(r).darts[k] / 2] = false;
+    for(unsigned k = 0; k < 2; ++k)
+      if(grids[r].empty()) grid_class[domain.side_class({r, k})] = false;
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
-    for(unsigned k = 0; k < 4; ++k)
-      if(!even_arc[domain.rectangle(r).darts[k] / 2]) grids[r].clear();
+    if(!grid_class[domain.side_class({r, 0})] || !grid_class[domain.side_class({r, 1})]) grids[r].clear();
+  const std::vector<std::vector<double>> position = internal::class_positions(graph, domain, grid_class, vpm);
+  // Side k of `rect` from corner k: where its vertices go (empty: by arc length).
+  auto side_positions = [&](const Quad_domain::Rectangle& rect, unsigned k) {
+    const std::size_t d = rect.darts[k];
+    std::vector<double> at = position[d / 2];
+    if(!Separatrix_graph<PolygonMesh>::is_forward_dart(d)) {
+      std::reverse(at.begin(), at.end());
+      for(double& x : at) x = 1.0 - x;
+    }
+    return at;
+  };
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
     const Quad_domain::Rectangle& rect = domain.rectangle(r);
     std::ostringstream name;
@@ -398,16 +489,19 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
     const std::vector<unsigned> sides = internal::sides_of_vertices(pm, corner, border);
     auto uvmap = pm.template add_property_map<Patch_vertex, Point_2>("v:uv").first;
     if(!grids[r].empty()) {
+      const std::vector<double> along_u = side_positions(rect, 0), along_v = side_positions(rect, 1);
       for(Patch_vertex v : pm.vertices()) {
         const std::array<double, 2>& uv = grids[r].at(global[std::size_t(v)]);
-        uvmap[v] = Point_2(uv[0], uv[1]);
+        const std::size_t i = std::size_t(std::lround(uv[0] * double(along_u.size() - 1)));
+        const std::size_t j = std::size_t(std::lround(uv[1] * double(along_v.size() - 1)));
+        uvmap[v] = Point_2(along_u[i], along_v[j]);
       }
       result.grid_rectangles.push_back(r);
     } else {
       bool fallback = false;
-      std::array<bool, 4> even;
-      for(unsigned k = 0; k < 4; ++k) even[k] = even_arc[rect.darts[k] / 2];
-      internal::map_patch_to_square(pm, corner, even, border, sides, uvmap, fallback, name.str());
+      std::array<std::vector<double>, 4> at;
+      for(unsigned k = 0; k < 4; ++k) at[k] = side_positions(rect, k);
+      internal::map_patch_to_square(pm, corner, at, border, sides, uvmap, fallback, name.str());
       if(fallback) result.fallback_rectangles.push_back(r);
     }
 
