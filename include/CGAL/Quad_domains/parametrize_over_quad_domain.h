@@ -1,7 +1,8 @@
 // The parametrization of the mesh over the abstract domain (Sec. 4.3): the triangle mesh M
 // obtained by splitting each quad along its shorter diagonal, each patch mapped onto its
-// rectangle with its boundary fixed (corners to corners, sides by arc length) and its interior
-// by mean value coordinates (CGAL's Surface_mesh_parameterization). Positive weights on a
+// rectangle with its boundary fixed (corners to corners, sides by arc length, or at their
+// class's mean fractions where the class runs through grids of quads, which are then mapped by
+// their grids) and its interior by mean value coordinates (CGAL's Surface_mesh_parameterization). Positive weights on a
 // convex border give a one-to-one map (Floater), triangles with three corners on one side
 // aside (flat in any such map). Where rounding or a degenerate input quad still folds the map,
 // the patch falls back to Tutte's barycentric map (uniform weights, which depend on no geometry).
@@ -103,8 +104,8 @@ std::vector<unsigned> sides_of_vertices(const Patch_mesh& pm, const std::array<t
 // A border parameterizer for CGAL's fixed-border maps: the border of a patch onto the unit
 // square, corner k to a corner of it (the square may come out turned or mirrored). Side k of the
 // rectangle (from corner k to corner k + 1) puts its vertex i from corner k at `at[k][i]` of its
-// length, or, with `at[k]` empty, at its arc length. A side is placed the same way from its two
-// rectangles, so the map is continuous across it.
+// length (internal::arc_positions()). A side is placed the same way from its two rectangles, so the map is
+// continuous across it.
 template <class Patch_mesh>
 class Rectangle_border
 {
@@ -138,12 +139,9 @@ public:
     for(std::size_t s = 0; s < 4; ++s) {
       const std::size_t n = walked[s].size();
       const std::vector<double>& at = at_[forward ? s : 3 - s];
-      std::vector<double> length(1, 0.0); // per vertex of the walked side, its distance from the side's start
-      for(Halfedge h : walked[s])
-        length.push_back(length.back() + std::sqrt(CGAL::to_double(CGAL::squared_distance(pm.point(pm.source(h)), pm.point(pm.target(h))))));
+      if(at.size() != n + 1) return Surface_mesh_parameterization::ERROR_BORDER_TOO_SHORT; // not the arc's edges
       for(std::size_t i = 0; i < n; ++i) {
-        const double t = at.size() == n + 1 ? (forward ? at[i] : 1.0 - at[n - i])
-                         : length.back() > 0 ? length[i] / length.back() : double(i) / double(n);
+        const double t = forward ? at[i] : 1.0 - at[n - i];
         const double x = s == 0 ? t : s == 1 ? 1.0 : s == 2 ? 1.0 - t : 0.0;
         const double y = s == 0 ? 0.0 : s == 1 ? t : s == 2 ? 1.0 : 1.0 - t;
         put(uvmap, pm.source(walked[s][i]), Point_2(x, y));
@@ -260,27 +258,23 @@ std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids_of_pat
   return grids;
 }
 
-// Per arc, where the vertices of its sides go (fractions of its length from its source, per
-// vertex in the arc's order), for the arcs of the classes `grid_class` marks: there every side
-// has the same number of edges (grids' sides), and vertex i goes to the mean over the class's
-// sides of their arc-length fractions at vertex i, the sides turned alike (a rectangle's opposite
-// sides run the same way, a grid's columns across it). A side's own arc length would shear a
-// strip whose two long sides differ (an inner and an outer curve); equal steps would ignore how
-// the edges' lengths vary along the strip. Evenly for a class whose sides cannot be turned alike
-// or differ in number of edges; empty for the other arcs (by arc length).
+// Per arc, where the vertices of its sides go: fractions of its length from its source, per
+// vertex in the arc's order. An arc of a class that `grid_class` marks (there every side has the
+// same number of edges, grids' sides) takes, at vertex i, the mean over the class's sides of
+// their arc-length fractions at i, the sides turned alike (a rectangle's opposite sides run the
+// same way, a grid's columns across it); every other arc its own arc-length fractions. Each side
+// by its own arc length would shear a strip whose two long sides differ (an inner and an outer
+// curve); equal steps would ignore how the edges' lengths vary along it. A class whose sides
+// cannot be turned alike, or differ in number of edges, is placed in equal steps.
 template <class PolygonMesh, class VertexPointMap>
-std::vector<std::vector<double>> class_positions(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
-                                                 const std::vector<bool>& grid_class, const VertexPointMap& vpm)
+std::vector<std::vector<double>> arc_positions(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
+                                               const std::vector<bool>& grid_class, const VertexPointMap& vpm)
 {
   typedef Separatrix_graph<PolygonMesh> Graph;
   const PolygonMesh& mesh = graph.mesh();
   const std::size_t arcs = graph.number_of_arcs();
   std::vector<std::vector<double>> fraction(arcs);
-  std::vector<std::size_t> class_of_arc(arcs, Quad_domain::none);
-  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
-    for(unsigned k = 0; k < 4; ++k) class_of_arc[domain.rectangle(r).darts[k] / 2] = domain.side_class({r, k});
   for(std::size_t a = 0; a < arcs; ++a) {
-    if(class_of_arc[a] == Quad_domain::none || !grid_class[class_of_arc[a]]) continue;
     std::vector<double>& f = fraction[a];
     f.assign(1, 0.0);
     for(auto h : graph.arc(a).halfedges)
@@ -288,6 +282,10 @@ std::vector<std::vector<double>> class_positions(const Separatrix_graph<PolygonM
     const double total = f.back();
     for(std::size_t i = 0; i < f.size(); ++i) f[i] = total > 0 ? f[i] / total : double(i) / double(f.size() - 1);
   }
+  std::vector<bool> averaged(arcs, false);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k)
+      if(grid_class[domain.side_class({r, k})]) averaged[domain.rectangle(r).darts[k] / 2] = true;
   // Pairs of arcs that are opposite sides of a rectangle, and whether they run alike (+1): along
   // u, side 0 runs as its dart and side 2 against it; along v, side 1 as its dart, side 3 against.
   std::vector<std::vector<std::pair<std::size_t, int>>> turned_alike(arcs);
@@ -299,9 +297,9 @@ std::vector<std::vector<double>> class_positions(const Separatrix_graph<PolygonM
       turned_alike[d2 / 2].emplace_back(d0 / 2, relation);
     }
   std::vector<int> sign(arcs, 0); // per arc, +1 or -1: whether it runs as its class's first arc
-  std::vector<std::vector<double>> position(arcs);
+  std::vector<std::vector<double>> position = fraction;
   for(std::size_t a0 = 0; a0 < arcs; ++a0) {
-    if(fraction[a0].empty() || sign[a0] != 0) continue;
+    if(!averaged[a0] || sign[a0] != 0) continue;
     // The arcs joined to a0 (its class), each turned as a0 runs.
     std::vector<std::size_t> members, stack(1, a0);
     bool consistent = true;
@@ -328,7 +326,6 @@ std::vector<std::vector<double>> class_positions(const Separatrix_graph<PolygonM
     }
     for(std::size_t a : members) {
       const std::size_t m = fraction[a].size() - 1;
-      position[a].resize(m + 1);
       for(std::size_t i = 0; i <= m; ++i)
         position[a][i] = !consistent ? double(i) / double(m) : sign[a] > 0 ? mean[i] : 1.0 - mean[n - i];
     }
@@ -350,13 +347,14 @@ bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Qua
 }
 
 /// \ingroup PkgQuadDomainsRef
-/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized). The
-/// sides of a class of sides (`Quad_domain::side_class()`) are placed evenly when every rectangle
-/// with a side in it is a grid of the input's quads (no singular vertex inside, as every patch of
-/// the input's own layout), by arc length otherwise. A grid whose two classes are even is mapped
-/// by its grid (`Quad_domain_parametrization::grid_rectangles`: all of them on the input's own
-/// layout); every other patch by mean value coordinates with its border so placed, or by Tutte's
-/// barycentric map where those fold a triangle
+/// The initial parametrization of Sec. 4.3 of the mesh of `graph` over `domain` (sized). Where
+/// every rectangle with a side in a class of sides (`Quad_domain::side_class()`) is a grid of the
+/// input's quads (no singular vertex inside, as every patch of the input's own layout), vertex i
+/// of each of the class's sides goes to the mean of their arc-length fractions at i; every other
+/// side goes by its own arc length. A grid whose two classes are so placed is mapped by its grid
+/// at those fractions (`Quad_domain_parametrization::grid_rectangles`: all of them on the input's
+/// own layout); every other patch by mean value coordinates with its border so placed, or by
+/// Tutte's barycentric map where those fold a triangle
 /// (`Quad_domain_parametrization::fallback_rectangles`). Throws `std::runtime_error` naming the
 /// patch when it is not a disk with its four corners on its border.
 /// \cgalNamedParamsBegin
@@ -368,9 +366,9 @@ bool every_patch_is_a_grid(const Separatrix_graph<PolygonMesh>& graph, const Qua
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grid_patches}
 ///     \cgalParamDescription{whether patches that are grids of the input's quads are mapped by their
-///       grids where their classes of sides pass through grids alone, those sides placed evenly;
-///       `false` maps every patch by mean value coordinates, its border by arc length (the paper's
-///       single-patch map)}
+///       grids where their classes of sides pass through grids alone, those sides at the classes'
+///       mean arc-length fractions; `false` maps every patch by mean value coordinates, each side by
+///       its own arc length (the paper's single-patch map)}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
@@ -420,7 +418,7 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
   // A side's points are shared by its two rectangles, so each side is placed one way from both,
   // and a rectangle's opposite sides alike (else the map shears it): per class of sides (Sec.
   // 4.6), where every rectangle with a side in it is a grid, at the class's mean arc-length
-  // fractions (class_positions()); by arc length otherwise. A grid is mapped by its grid, at
+  // fractions (arc_positions()); by arc length otherwise. A grid is mapped by its grid, at
   // those fractions, when both its classes are such; else like any other patch.
   std::vector<std::unordered_map<std::size_t, std::array<double, 2>>> grids(domain.number_of_rectangles());
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::grid_patches), true))
@@ -431,8 +429,8 @@ Quad_domain_parametrization parametrize_over_quad_domain(const Separatrix_graph<
       if(grids[r].empty()) grid_class[domain.side_class({r, k})] = false;
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
     if(!grid_class[domain.side_class({r, 0})] || !grid_class[domain.side_class({r, 1})]) grids[r].clear();
-  const std::vector<std::vector<double>> position = internal::class_positions(graph, domain, grid_class, vpm);
-  // Side k of `rect` from corner k: where its vertices go (empty: by arc length).
+  const std::vector<std::vector<double>> position = internal::arc_positions(graph, domain, grid_class, vpm);
+  // Side k of `rect` from corner k: where its vertices go.
   auto side_positions = [&](const Quad_domain::Rectangle& rect, unsigned k) {
     const std::size_t d = rect.darts[k];
     std::vector<double> at = position[d / 2];
