@@ -109,6 +109,9 @@ const std::map<std::string, std::string> command_help = {
      "                        --features freeze or snap; creases are not computed otherwise)\n"
      "  --snap-distance D     how far from a side (in quads of the remesh) a crease edge is pulled\n"
      "                        onto it (default 1)\n"
+     "  --aspect-weight W     in [0, 1]: how much the smoothing prices a stretched triangle beside a\n"
+     "                        sheared one (default 1, the paper's conformal energy; 0.5 squares the\n"
+     "                        quads of strained layouts better, see the manual)\n"
      "  --no-unfold           keep every sample of the remesh at its integer point, even where four of\n"
      "                        them make a folded quad (by default such samples move a little to unfold it)\n"
      "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200)\n"
@@ -487,6 +490,7 @@ struct Simplify_options
   unsigned threads = std::thread::hardware_concurrency() > 1 ? 2 : 1;
   double edge_length = 0; // 0: the input's mean
   double snap_distance = 1;
+  double aspect_weight = QD::default_smoothing_aspect_weight;
   bool quiet = false;
   bool report = false; // also write report.html
   bool unfold = true;  // move samples of folded quads (--no-unfold: keep integer points)
@@ -521,6 +525,8 @@ Simplify_options simplify_options(const Arguments& args)
   if(!args.value("--edge-length").empty() && !(o.edge_length > 0)) throw Bad_usage("--edge-length must be positive");
   o.snap_distance = real_option(args, "--snap-distance", o.snap_distance);
   if(!(o.snap_distance >= 0)) throw Bad_usage("--snap-distance must not be negative");
+  o.aspect_weight = real_option(args, "--aspect-weight", o.aspect_weight);
+  if(!(o.aspect_weight >= 0 && o.aspect_weight <= 1)) throw Bad_usage("--aspect-weight must be between 0 and 1");
   o.unfold = !args.flag("--no-unfold");
   const std::string fit = args.value("--sizing", "shapes");
   if(fit == "shapes") o.sizing = QD::Sizing_fit::shapes;
@@ -747,6 +753,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .number_of_threads(o.threads)
                       .target_edge_length(o.edge_length)
                       .snapping_distance(o.snap_distance)
+                      .smoothing_aspect_weight(o.aspect_weight)
                       .unfold_quads(o.unfold)
                       .sizing_fit(o.sizing)
                       .progress(std::function<void(const QD::Cycle_report&)>(progress))
@@ -963,7 +970,7 @@ int dispatch(int argc, char** argv)
   if(command == "simplify")
     return run_simplify(Arguments(argc, argv, 2,
                                   {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-moves",
-                                   "--time-limit", "--opening-scan", "--threads", "--edge-length", "--sizing"},
+                                   "--time-limit", "--opening-scan", "--threads", "--edge-length", "--sizing", "--aspect-weight"},
                                   {"--quiet", "--report", "--no-unfold"}));
   if(command == "generate")
     return run_generate(

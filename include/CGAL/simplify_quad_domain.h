@@ -212,6 +212,14 @@ void smooth_and_size_again(Quad_domain_result<PolygonMesh>& r, const std::pair<d
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1e-4}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_aspect_weight}
+///     \cgalParamDescription{the weight in [0\, 1] of a triangle's aspect in the smoothing's energy, beside its
+///       angles (`Quad_domains::smooth_quad_domain_parametrization()`): 1 is the paper's conformal
+///       energy; lower (0.5, say) lets the map stretch a rectangle along its sides rather than shear it
+///       where the integer sizes cannot make its quads square (truer right angles, lower edge ratio)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{grid_patches}
 ///     \cgalParamDescription{whether patches that are grids of the input's quads (where their classes
 ///       of sides pass through grids alone) are mapped by their grids (`Quad_domains::parametrize_over_quad_domain()`).

@@ -54,10 +54,11 @@ struct Smoothing_case
   // A smoother of `parametrization` (a copy of `start`, by default `initial`), prepared for its
   // first pass.
   std::unique_ptr<Smoother> smoother(QD::Quad_domain_parametrization& parametrization,
-                                     const QD::Quad_domain_parametrization* start = nullptr) const
+                                     const QD::Quad_domain_parametrization* start = nullptr,
+                                     double aspect_weight = QD::default_smoothing_aspect_weight) const
   {
     parametrization = start != nullptr ? *start : initial;
-    std::unique_ptr<Smoother> s(new Smoother(graph(), domain(), parametrization, points()));
+    std::unique_ptr<Smoother> s(new Smoother(graph(), domain(), parametrization, points(), aspect_weight));
     if(snap) s->prepare(creases(), QD::Feature_handling::snap, 1.0);
     else s->prepare(No_creases(), QD::Feature_handling::none, 1.0);
     return s;
@@ -159,36 +160,82 @@ std::set<std::size_t> folded(const std::vector<QD::Laid_triangle>& laid)
   return out;
 }
 
-// The MIPS energy re-derived: per laid triangle, its 3D area times (s1/s2 + s2/s1)/2 for the
-// singular values of the map from its chart to the surface (the inverse of the map the
-// smoothing differentiates: the same ratio), from the Gram matrix G^T G of that map's Jacobian
-// G = [p1 - p0, p2 - p0] [q1 - q0, q2 - q0]^-1. Folded or flat: the barrier; capped by it.
-double mips_sum(const Smoothing_case& c, const QD::Quad_domain_parametrization& p)
+// Per laid triangle, its 3D area and the Jacobian G = [g1 g2] of the map from its chart to the
+// surface (the inverse of the map the smoothing differentiates), G = [p1 - p0, p2 - p0]
+// [q1 - q0, q2 - q0]^-1; false for a folded or flat one.
+bool chart_jacobian(const Smoothing_case& c, const QD::Quad_domain_parametrization& p, const QD::Laid_triangle& laid,
+                    std::size_t t, double& area, K::Vector_3& g1, K::Vector_3& g2)
+{
+  const auto by_index = c.graph().indices().vertices_by_index(c.mesh);
+  const auto& v = p.triangles[t].vertices;
+  const K::Point_3 p0 = c.mesh.point(by_index[v[0]]);
+  const K::Vector_3 e1 = c.mesh.point(by_index[v[1]]) - p0, e2 = c.mesh.point(by_index[v[2]]) - p0;
+  area = 0.5 * std::sqrt(CGAL::cross_product(e1, e2).squared_length());
+  const auto& q = laid.uv;
+  const double a = q[1][0] - q[0][0], b = q[2][0] - q[0][0], cc = q[1][1] - q[0][1], d = q[2][1] - q[0][1];
+  const double det = a * d - b * cc;
+  if(!(det > 0)) return false;
+  // [q1 - q0, q2 - q0]^-1 = [d -b; -cc a] / det; its columns combine e1 and e2.
+  g1 = (d * e1 - cc * e2) / det;
+  g2 = (-b * e1 + a * e2) / det;
+  return true;
+}
+
+// The sum over the laid triangles of their 3D areas times `energy(laid, g1, g2)` for their
+// Jacobians G = [g1 g2] (chart_jacobian()); folded or flat ones count the barrier; each capped by it.
+double sum_over_laid(const Smoothing_case& c, const QD::Quad_domain_parametrization& p,
+                     const std::function<double(const QD::Laid_triangle&, K::Vector_3, K::Vector_3)>& energy)
 {
   const std::vector<QD::Laid_triangle> laid = lay_all(c, p);
-  const auto by_index = c.graph().indices().vertices_by_index(c.mesh);
   double sum = 0;
   for(std::size_t t = 0; t < p.triangles.size(); ++t) {
     if(laid[t].domain == QD::Laid_triangle::none) continue;
-    const auto& v = p.triangles[t].vertices;
-    const K::Point_3 p0 = c.mesh.point(by_index[v[0]]);
-    const K::Vector_3 e1 = c.mesh.point(by_index[v[1]]) - p0, e2 = c.mesh.point(by_index[v[2]]) - p0;
-    const double area = 0.5 * std::sqrt(CGAL::cross_product(e1, e2).squared_length());
-    const auto& q = laid[t].uv;
-    const double a = q[1][0] - q[0][0], b = q[2][0] - q[0][0], cc = q[1][1] - q[0][1], d = q[2][1] - q[0][1];
-    const double det = a * d - b * cc;
-    double e = Smoother::barrier;
-    if(det > 0) {
-      // [q1 - q0, q2 - q0]^-1 = [d -b; -cc a] / det; its columns combine e1 and e2.
-      const K::Vector_3 g1 = (d * e1 - cc * e2) / det, g2 = (-b * e1 + a * e2) / det;
-      const double m11 = g1 * g1, m12 = g1 * g2, m22 = g2 * g2;
-      const double half_trace = 0.5 * (m11 + m22), root = std::sqrt((std::max)(0.0, half_trace * half_trace - (m11 * m22 - m12 * m12)));
-      const double s1 = std::sqrt(half_trace + root), s2 = std::sqrt((std::max)(0.0, half_trace - root));
-      if(s2 > 0) e = (std::min)(0.5 * (s1 / s2 + s2 / s1), Smoother::barrier);
-    }
-    sum += area * e;
+    double area;
+    K::Vector_3 g1, g2;
+    const double e = chart_jacobian(c, p, laid[t], t, area, g1, g2) ? energy(laid[t], g1, g2) : Smoother::barrier;
+    sum += area * (std::min)(e, Smoother::barrier);
   }
   return sum;
+}
+
+// The MIPS energy re-derived (the smoothing's at aspect weight 1): per laid triangle, (s1/s2 +
+// s2/s1)/2 for the singular values of G (the inverse of the map the smoothing differentiates:
+// the same ratio), from the Gram matrix G^T G.
+double mips_sum(const Smoothing_case& c, const QD::Quad_domain_parametrization& p)
+{
+  return sum_over_laid(c, p, [](const QD::Laid_triangle&, K::Vector_3 g1, K::Vector_3 g2) {
+    const double m11 = g1 * g1, m12 = g1 * g2, m22 = g2 * g2;
+    const double half_trace = 0.5 * (m11 + m22), root = std::sqrt((std::max)(0.0, half_trace * half_trace - (m11 * m22 - m12 * m12)));
+    const double s1 = std::sqrt(half_trace + root), s2 = std::sqrt((std::max)(0.0, half_trace - root));
+    return s2 > 0 ? 0.5 * (s1 / s2 + s2 / s1) : Smoother::barrier;
+  });
+}
+
+// The smoothing energy at aspect weight w re-derived from the surface: per laid triangle, the
+// images x_u and x_v on the surface of its rectangle's two directions (G turned back to the
+// rectangle's frame where the chart is a power map, by the rectangle's u direction in the chart
+// at the triangle's centroid), |x_u| |x_v| / |x_u x x_v| (1 / sin of their angle) times
+// ((r + 1/r) / 2)^w for r = |x_u| / |x_v|.
+double angle_and_aspect_sum(const Smoothing_case& c, const QD::Quad_domain_parametrization& p, double w)
+{
+  const QD::Interpolation_domains domains(c.domain());
+  return sum_over_laid(c, p, [&](const QD::Laid_triangle& laid, K::Vector_3 xu, K::Vector_3 xv) {
+    const QD::Interpolation_domain& chart = domains[laid.domain];
+    if(chart.kind() == QD::Interpolation_domain::vertex && chart.number_of_pieces() != 4) {
+      const auto& q = laid.uv;
+      const QD::Interpolation_domain::Chart_point centroid{{(q[0][0] + q[1][0] + q[2][0]) / 3, (q[0][1] + q[1][1] + q[2][1]) / 3}};
+      const std::size_t piece = chart.piece_at(c.domain(), centroid);
+      const QD::Interpolation_domain::Chart_point in_rectangle = chart.from_chart(piece, centroid);
+      const QD::Interpolation_domain::Chart_point ahead = chart.to_chart(piece, in_rectangle[0] + 1e-6, in_rectangle[1]);
+      const double dx = ahead[0] - centroid[0], dy = ahead[1] - centroid[1], n = std::hypot(dx, dy);
+      const K::Vector_3 along_u = (dx * xu + dy * xv) / n, along_v = (-dy * xu + dx * xv) / n;
+      xu = along_u;
+      xv = along_v;
+    }
+    const double lu = std::sqrt(xu * xu), lv = std::sqrt(xv * xv);
+    const double cross = std::sqrt(CGAL::cross_product(xu, xv).squared_length());
+    return cross > 0 ? lu * lv / cross * std::pow(0.5 * (lu / lv + lv / lu), w) : Smoother::barrier;
+  });
 }
 
 TEST(Smoothing, NoPassRaisesTheEnergy)
@@ -273,24 +320,57 @@ TEST(Smoothing, OnlyTheFreeVerticesOfAPassMove)
   }
 }
 
-TEST(Smoothing, TotalEnergyIsTheSumOfTheTrianglesMipsEnergies)
+TEST(Smoothing, TotalEnergyIsTheSumOfTheTrianglesEnergies)
 {
-  for(const auto& c : cases()) {
-    SCOPED_TRACE(c->name);
-    QD::Quad_domain_parametrization p;
-    const auto s = c->smoother(p);
-    for(std::size_t pass = 0; pass <= 3; ++pass) {
-      if(pass > 0) s->smooth_pass(pass - 1);
-      const double expected = mips_sum(*c, p);
-      EXPECT_GT(expected, 0);
-      EXPECT_NEAR(s->total_energy(), expected, 1e-9 * expected) << "after " << pass << " passes";
-      // Where the smoother keeps each triangle laid is where it lies now.
-      const std::vector<QD::Laid_triangle> fresh = lay_all(*c, p);
-      std::size_t stale = 0;
-      for(std::size_t t = 0; t < fresh.size(); ++t)
-        stale += fresh[t].domain == s->laid_triangles()[t].domain && fresh[t].uv == s->laid_triangles()[t].uv ? 0 : 1;
-      EXPECT_EQ(stale, 0u) << "after " << pass << " passes";
+  for(const auto& c : cases())
+    for(double weight : {1.0, 0.5, 0.0}) {
+      SCOPED_TRACE(c->name + ", aspect weight " + std::to_string(weight));
+      QD::Quad_domain_parametrization p;
+      const auto s = c->smoother(p, nullptr, weight);
+      for(std::size_t pass = 0; pass <= 3; ++pass) {
+        if(pass > 0) s->smooth_pass(pass - 1);
+        const double expected = angle_and_aspect_sum(*c, p, weight);
+        EXPECT_GT(expected, 0);
+        // The rectangle's direction is taken by a difference: good to about 1e-6 in power maps.
+        EXPECT_NEAR(s->total_energy(), expected, 1e-6 * expected) << "after " << pass << " passes";
+        if(weight == 1.0) {
+          EXPECT_NEAR(s->total_energy(), mips_sum(*c, p), 1e-9 * expected) << "after " << pass << " passes";
+        }
+        // Where the smoother keeps each triangle laid is where it lies now.
+        const std::vector<QD::Laid_triangle> fresh = lay_all(*c, p);
+        std::size_t stale = 0;
+        for(std::size_t t = 0; t < fresh.size(); ++t)
+          stale += fresh[t].domain == s->laid_triangles()[t].domain && fresh[t].uv == s->laid_triangles()[t].uv ? 0 : 1;
+        EXPECT_EQ(stale, 0u) << "after " << pass << " passes";
+      }
     }
+}
+
+// A triangle stretched along its rectangle's sides costs what MIPS asks at aspect weight 1 and
+// nothing more at 0; sheared, it costs more at every weight. The grid's initial map is its grid,
+// a similarity on each triangle: the reference.
+TEST(Smoothing, StretchCostsLessThanShearBelowWeightOne)
+{
+  const Smoothing_case& grid = *cases()[2];
+  QD::Quad_domain_parametrization p;
+  for(double weight : {0.0, 0.5, 1.0}) {
+    SCOPED_TRACE("aspect weight " + std::to_string(weight));
+    const auto s = grid.smoother(p, nullptr, weight);
+    const std::size_t t = 0;
+    const QD::Laid_triangle& l = s->laid_triangles()[t];
+    ASSERT_NE(l.domain, QD::Laid_triangle::none);
+    const QD::Interpolation_domain& chart = s->interpolation_domains()[l.domain];
+    auto energy = [&](double a, double b, double shear) { // the chart corners mapped by [a shear; 0 b]
+      std::array<Smoother::P2, 3> q = l.uv;
+      for(auto& x : q) x = {{a * x[0] + shear * x[1], b * x[1]}};
+      return s->triangle_energy(t, q[0], q[1], q[2], chart);
+    };
+    const double similar = energy(1, 1, 0);
+    EXPECT_NEAR(energy(2, 1, 0) / similar, std::pow(1.25, weight), 1e-9);
+    EXPECT_NEAR(energy(1, 3, 0) / similar, std::pow((3 + 1 / 3.0) / 2, weight), 1e-9);
+    // Shear 1/2: 1 / sin theta = sqrt(1.25), the aspect term (r + 1/r) / 2 for r = sqrt(1.25).
+    EXPECT_NEAR(energy(1, 1, 0.5) / similar, std::sqrt(1.25) * std::pow((std::sqrt(1.25) + 1 / std::sqrt(1.25)) / 2, weight), 1e-9);
+    EXPECT_GT(energy(1, 1, 0.5), 1.1 * similar);
   }
 }
 
@@ -341,6 +421,24 @@ TEST(Smoothing, PassesAndToleranceAreNamedParameters)
     EXPECT_EQ(count_different(by_default.vertex_points, explicit_.vertex_points), 0u);
     EXPECT_LE(a.energy.size(), 51u);
   }
+  // The aspect weight: by default 1 (MIPS), 0.5 another energy, none outside [0, 1].
+  const Smoothing_case& cube = *cases()[0];
+  QD::Quad_domain_parametrization half = cube.initial, by_default = cube.initial, mips = cube.initial;
+  const QD::Smoothing_statistics at_one =
+      QD::smooth_quad_domain_parametrization(cube.graph(), cube.domain(), mips, QD::parameters::smoothing_aspect_weight(1.0));
+  EXPECT_EQ(at_one.energy, QD::smooth_quad_domain_parametrization(cube.graph(), cube.domain(), by_default).energy);
+  EXPECT_NEAR(at_one.energy.front(), mips_sum(cube, cube.initial), 1e-9 * at_one.energy.front());
+  const QD::Smoothing_statistics at_half =
+      QD::smooth_quad_domain_parametrization(cube.graph(), cube.domain(), half, QD::parameters::smoothing_aspect_weight(0.5));
+  EXPECT_NEAR(at_half.energy.front(), angle_and_aspect_sum(cube, cube.initial, 0.5), 1e-6 * at_half.energy.front());
+  EXPECT_GT(count_different(half.vertex_points, mips.vertex_points), 0u);
+  for(double bad : {-0.1, 1.5, std::nan("")}) {
+    QD::Quad_domain_parametrization q = cube.initial;
+    EXPECT_THROW(QD::smooth_quad_domain_parametrization(cube.graph(), cube.domain(), q, QD::parameters::smoothing_aspect_weight(bad)),
+                 std::invalid_argument);
+    EXPECT_EQ(count_different(q.vertex_points, cube.initial.vertex_points), 0u); // nothing written
+  }
+
   // With no tolerance, the torus runs all its passes (it gains every time).
   const Smoothing_case& torus = *cases()[1];
   QD::Quad_domain_parametrization p = torus.initial;

@@ -152,6 +152,17 @@ public:
     return double(n * n) / 16.0 * std::pow(radius, double(n) / 2.0 - 2.0);
   }
 
+  /// The angle by which the chart turns the frames of its rectangles near `x`, up to quarter
+  /// turns: 0 but in a Vertex domain of valence n != 4, where the power map w = z^(4/n) turns
+  /// them by arg(dw/dz) = (4/n - 1) arg z = (1 - n/4) arg w (a quarter turn more per piece, and
+  /// the same up to quarter turns on every branch of arg w).
+  double turn(const Chart_point& x) const
+  {
+    const std::size_t n = pieces_.size();
+    if(kind_ != vertex || n == 4 || (x[0] == 0 && x[1] == 0)) return 0;
+    return (1 - double(n) / 4) * std::atan2(x[1], x[0]);
+  }
+
   /// The piece that the chart position `x` lies on: across the shared line for an Edge domain,
   /// by angle for a Vertex domain.
   std::size_t piece_at(const Quad_domain& d, const Chart_point& x) const

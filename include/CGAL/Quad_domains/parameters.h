@@ -55,7 +55,7 @@ namespace internal_np {
 ///   `retry_unchanged_openings`, `number_of_threads`, `cycle_visitor`, `progress`: the
 ///   simplification, see `simplify_separatrix_graph()`;
 /// - `target_edge_length`, `scale_interval`, `snapping_distance`, `vertex_domain_point_map`,
-///   `smoothing_progress`, `grid_patches`, `unfold_quads`: the domain, parametrization and remesh, see `CGAL::simplify_quad_domain()`.
+///   `smoothing_progress`, `smoothing_aspect_weight`, `grid_patches`, `unfold_quads`: the domain, parametrization and remesh, see `CGAL::simplify_quad_domain()`.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -31,7 +32,9 @@ namespace Quad_domains {
 /// What the smoothing did.
 struct Smoothing_statistics
 {
-  std::vector<double> energy; ///< the conformal energy (sum of area times (s1/s2 + s2/s1) / 2) before the first pass and after each pass
+  /// The smoothing energy (see `smoothing_aspect_weight` of `smooth_quad_domain_parametrization()`)
+  /// before the first pass and after each pass.
+  std::vector<double> energy;
   /// Per pass, how many Vertex, Edge and Face domains its partition had.
   std::vector<std::array<std::size_t, 3>> partition;
   std::vector<std::size_t> free_vertices; ///< per pass, the vertices free to move
@@ -44,6 +47,14 @@ struct Smoothing_statistics
   /// After smoothing, the largest distance (in units of the domain) of a snapped vertex to its side.
   double snap_residual = 0;
 };
+
+/// \ingroup PkgQuadDomainsRef
+/// The `smoothing_aspect_weight` of `smooth_quad_domain_parametrization()` by default: 1, the
+/// paper's conformal energy. Lower weights give the remesh truer right angles on strained layouts
+/// and somewhat lower edge ratios (see the manual's measurements: 0.5 misses the fewest of the
+/// corpus's quality bounds), but they also change where the remesh's fragile quads fold, and they
+/// stay an option until no quad folds at any of them.
+constexpr double default_smoothing_aspect_weight = 1;
 
 /// \ingroup PkgQuadDomainsRef
 /// What `smooth_quad_domain_parametrization()` tells its `smoothing_progress` after each pass.
@@ -95,6 +106,18 @@ namespace Quad_domains {
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1 (one unit of the domain)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_aspect_weight}
+///     \cgalParamDescription{the energy that the smoothing lowers is\, per triangle\, its area times
+///       (1 / sin theta) ((r + 1/r) / 2)^w for w this weight\, theta the angle between the images on the
+///       surface of its rectangle's two directions and r the ratio of their lengths. At 1 it is the
+///       conformal energy (MIPS) of the paper's reading\, which prices a quad stretched along its sides
+///       as much as a sheared one; below (0.5 is a good choice on strained layouts)\, stretching costs less\, so that where the integer sizes
+///       cannot make every quad square (side classes of unequal lengths) the map stretches the
+///       rectangles rather than shear them: truer right angles in the remesh\, at some cost in its
+///       edge ratio. At 0 only the angles count. Throws `std::invalid_argument` outside [0\, 1]}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`default_smoothing_aspect_weight` (1)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{smoothing_passes}
 ///     \cgalParamDescription{the most passes}
 ///     \cgalParamType{`std::size_t`}
@@ -118,8 +141,14 @@ Smoothing_statistics smooth_quad_domain_parametrization(const Separatrix_graph<P
                                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   typedef decltype(internal::vertex_point_map(graph.mesh(), np)) VertexPointMap;
-  internal::Parametrization_smoother<PolygonMesh, VertexPointMap> smoother(graph, domain, parametrization,
-                                                                           internal::vertex_point_map(graph.mesh(), np));
+  typedef internal::Parametrization_smoother<PolygonMesh, VertexPointMap> Smoother;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double aspect_weight =
+      choose_parameter(get_parameter(np, internal_np::smoothing_aspect_weight), default_smoothing_aspect_weight);
+  if(!(aspect_weight >= 0 && aspect_weight <= 1))
+    throw std::invalid_argument("smoothing_aspect_weight must be in [0, 1]");
+  Smoother smoother(graph, domain, parametrization, internal::vertex_point_map(graph.mesh(), np), aspect_weight);
   return smoother.smooth(np);
 }
 

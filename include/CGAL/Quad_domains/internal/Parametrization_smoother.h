@@ -129,8 +129,9 @@ public:
   };
 
   Parametrization_smoother(const Separatrix_graph<PolygonMesh>& graph, const Quad_domain& domain,
-                           Quad_domain_parametrization& parametrization, const VertexPointMap& vpm)
-    : m_graph(graph), m_mesh(graph.mesh()), m_domain(domain), m_vpm(vpm),
+                           Quad_domain_parametrization& parametrization, const VertexPointMap& vpm,
+                           double aspect_weight = default_smoothing_aspect_weight)
+    : m_graph(graph), m_mesh(graph.mesh()), m_domain(domain), m_vpm(vpm), m_aspect_weight(aspect_weight),
       m_by_index(graph.indices().vertices_by_index(graph.mesh())), m_points(parametrization.vertex_points),
       m_triangles(parametrization.triangles), m_domains(domain), m_snaps(m_domains), m_partitioner(m_domains),
       m_local(m_points.size(), none)
@@ -282,25 +283,47 @@ public:
     for(std::size_t v = 0; v < m_points.size(); ++v) m_home[v] = m_points[v].rectangle;
   }
 
-  // The conformal energy of Hormann and Greiner (MIPS) of triangle t at a, b, c in a chart: its
-  // area times (s1 / s2 + s2 / s1) / 2 for the singular values of the map's Jacobian, 1 where
-  // the map is conformal. Invariant under the conformal power maps of the Vertex domains, so
-  // one measure for every chart. Folded or flat triangles count `barrier` (also the cap).
-  double mips_energy(std::size_t t, const P2& a, const P2& b, const P2& c) const
+  // The smoothing energy of triangle t at a, b, c in `chart`: its area times (1 / sin theta)
+  // times ((r + 1/r) / 2)^aspect_weight, for theta the angle between the images on the surface
+  // of its rectangle's u and v directions and r the ratio of their lengths. With weight 1 it is
+  // the conformal energy of Hormann and Greiner (MIPS), (s1 / s2 + s2 / s1) / 2 for the singular
+  // values of the map's Jacobian; with less, a map that stretches a rectangle along its sides
+  // (as it must where the integer sizes cannot make every quad square) costs less than one that
+  // shears it, which the remesh's right angles pay for. Quarter turns leave it as it is; in a
+  // Vertex domain of valence n != 4 the chart is turned back to the rectangle's frame at the
+  // triangle (`Interpolation_domain::turn()`: the power map is a turn and a scale there), so it
+  // is one measure in every chart.
+  // Folded or flat triangles count `barrier` (also the cap).
+  double triangle_energy(std::size_t t, const P2& a, const P2& b, const P2& c, const Interpolation_domain& chart) const
   {
     const std::array<double, 4>& x = m_inverse_edges[t];
     const double p[4] = {b[0] - a[0], c[0] - a[0], b[1] - a[1], c[1] - a[1]};
-    const double j[4] = {p[0] * x[0] + p[1] * x[2], p[0] * x[1] + p[1] * x[3], p[2] * x[0] + p[3] * x[2], p[2] * x[1] + p[3] * x[3]};
+    // Rows: the gradients on the surface of the chart's two coordinates.
+    double j[4] = {p[0] * x[0] + p[1] * x[2], p[0] * x[1] + p[1] * x[3], p[2] * x[0] + p[3] * x[2], p[2] * x[1] + p[3] * x[3]};
     const double det = j[0] * j[3] - j[1] * j[2];
-    const double fro = j[0] * j[0] + j[1] * j[1] + j[2] * j[2] + j[3] * j[3];
-    const double e = det > 0 ? fro / (2 * det) : barrier;
+    double e = barrier;
+    if(det > 0 && m_aspect_weight == 1) {
+      e = (j[0] * j[0] + j[1] * j[1] + j[2] * j[2] + j[3] * j[3]) / (2 * det);
+    } else if(det > 0) {
+      const double turn = chart.turn({{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3}});
+      if(turn != 0) { // the gradients of the rectangle's coordinates: the chart's turned back
+        const double co = std::cos(turn), si = std::sin(turn);
+        const double u[2] = {co * j[0] + si * j[2], co * j[1] + si * j[3]};
+        const double v[2] = {-si * j[0] + co * j[2], -si * j[1] + co * j[3]};
+        j[0] = u[0], j[1] = u[1], j[2] = v[0], j[3] = v[1];
+      }
+      // |grad u| |grad v| / det is 1 / sin theta; (r + 1/r) / 2 = (|grad u|^2 + |grad v|^2) / (2 |grad u| |grad v|).
+      const double gu2 = j[0] * j[0] + j[1] * j[1], gv2 = j[2] * j[2] + j[3] * j[3], guv = std::sqrt(gu2 * gv2);
+      const double aspect = 0.5 * (gu2 + gv2) / guv;
+      if(guv > 0) e = guv / det * (m_aspect_weight == 0.5 ? std::sqrt(aspect) : std::pow(aspect, m_aspect_weight));
+    }
     return m_area3[t] * (std::isfinite(e) ? (std::min)(e, barrier) : barrier);
   }
 
   // A triangle's energy where it is laid; none for an unlaid one.
   double energy_of(std::size_t t, const Laid_triangle& l) const
   {
-    return l.domain == Laid_triangle::none ? 0.0 : mips_energy(t, l.uv[0], l.uv[1], l.uv[2]);
+    return l.domain == Laid_triangle::none ? 0.0 : triangle_energy(t, l.uv[0], l.uv[1], l.uv[2], m_domains[l.domain]);
   }
 
   // The snapping penalties and the energies of the triangles where they are laid.
@@ -369,7 +392,7 @@ public:
 
   // The move of domain e's free vertices in its chart (mapped back, maybe into another
   // rectangle): towards the minimum of the Dirichlet energy, then vertex by vertex down the
-  // conformal energy.
+  // smoothing energy (triangle_energy()).
   void move_in_chart(std::size_t e)
   {
     m_chart = e;
@@ -553,7 +576,7 @@ public:
     }
   }
 
-  // Then vertex by vertex, the conformal energy itself (not quadratic: a Newton step with
+  // Then vertex by vertex, the smoothing energy itself (not quadratic: a Newton step with
   // finite differences, shortened until it lowers the energy of the vertex's triangles
   // without folding one), which the linear solve only approaches.
   void descend_vertices()
@@ -651,7 +674,7 @@ public:
       const auto& tv = m_triangles[t].vertices;
       const P2 a = corner_at(tv[0]), b = corner_at(tv[1]), c = corner_at(tv[2]);
       folded = folded || (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) <= 0;
-      e += mips_energy(t, a, b, c);
+      e += triangle_energy(t, a, b, c, chart());
     }
     m_position[i] = keep;
     return e + (m_snaps.has(v) ? m_snaps.penalty(v, chart().from_chart(m_domain, x)) : 0.0);
@@ -801,6 +824,7 @@ private:
   const PolygonMesh& m_mesh;
   const Quad_domain& m_domain;
   VertexPointMap m_vpm;
+  double m_aspect_weight; // the exponent of the aspect term of triangle_energy()
   std::vector<vertex_descriptor> m_by_index; // the mesh's vertex of each index
   std::vector<Domain_point>& m_points;       // the parametrization's, which the smoothing moves
   const std::vector<Parametrized_triangle>& m_triangles;

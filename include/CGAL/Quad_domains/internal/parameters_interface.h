@@ -20,6 +20,7 @@ QUAD_DOMAINS_add_named_parameter(snapping_distance_t, snapping_distance, snappin
 QUAD_DOMAINS_add_named_parameter(smoothing_progress_t, smoothing_progress, smoothing_progress)
 QUAD_DOMAINS_add_named_parameter(smoothing_passes_t, smoothing_passes, smoothing_passes)
 QUAD_DOMAINS_add_named_parameter(smoothing_tolerance_t, smoothing_tolerance, smoothing_tolerance)
+QUAD_DOMAINS_add_named_parameter(smoothing_aspect_weight_t, smoothing_aspect_weight, smoothing_aspect_weight)
 QUAD_DOMAINS_add_named_parameter(unfold_quads_t, unfold_quads, unfold_quads)
 QUAD_DOMAINS_add_named_parameter(grid_patches_t, grid_patches, grid_patches)
 QUAD_DOMAINS_add_named_parameter(sizing_fit_t, sizing_fit, sizing_fit)
