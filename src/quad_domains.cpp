@@ -618,7 +618,7 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
      << ", \"input\": " << quality_json(r.input_quality)
      << ", \"fallback_rectangles\": " << r.parametrization.fallback_rectangles.size()
      << ", \"grid_rectangles\": " << r.parametrization.grid_rectangles.size()
-     << ", \"folded_in_domain\": " << r.remeshing.folded_in_domain << ", \"moved_samples\": " << r.remeshing.moved_samples << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
+     << ", \"folded_in_domain\": " << r.remeshing.folded_in_domain << ", \"moved_samples\": " << r.remeshing.moved_samples << ", \"unmapped_samples\": " << r.remeshing.unmapped_samples << ", \"snapped_crease_edges\": " << r.smoothing.snapped_edges << ", \"snap_residual\": " << r.smoothing.snap_residual << "}";
   return os.str();
 }
 
@@ -885,7 +885,8 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
      << q.irregular_vertices << " irregular vertices, " << std::fixed << std::setprecision(2) << q.angle_deviation_deg
      << " deg from right angles, edge ratio " << std::setprecision(3) << q.edge_ratio << ", " << q.folded_quads
      << " folded, " << q.bow_ties << " bow ties, " << r.remeshing.folded_in_domain << " folded in the domain ("
-     << r.remeshing.moved_samples << " samples moved to unfold quads)\n";
+     << r.remeshing.moved_samples << " samples moved to unfold quads, " << r.remeshing.unmapped_samples
+     << " in no parametrized triangle)\n";
   const QD::Quad_mesh_quality& in = r.input_quality;
   os << "  input: " << std::setprecision(2) << in.angle_deviation_deg << " deg from right angles, edge ratio "
      << std::setprecision(3) << in.edge_ratio << ", " << in.folded_quads << " folded, " << in.bow_ties << " bow ties\n";

@@ -67,7 +67,7 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
     const QD::Surface_distance to = QD::surface_distance(m, r.remesh), from = QD::surface_distance(r.remesh, m);
     const QD::Quad_mesh_quality &q = c.quality, &in = c.input;
     std::cout << name << ": bow ties " << q.bow_ties << " (input " << in.bow_ties << "), folded in the domain "
-              << r.remeshing.folded_in_domain << ", fallbacks " << r.parametrization.fallback_rectangles.size()
+              << r.remeshing.folded_in_domain << ", unmapped samples " << r.remeshing.unmapped_samples << ", fallbacks " << r.parametrization.fallback_rectangles.size()
               << ", grid maps " << r.parametrization.grid_rectangles.size()
               << "; distance input to remesh RMS " << 100 * to.rms / diagonal << " %, max " << 100 * to.max / diagonal
               << " %; remesh to input RMS " << 100 * from.rms / diagonal << " %, max " << 100 * from.max / diagonal << " %\n";
@@ -78,6 +78,7 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
     EXPECT_EQ(r.sizing.fit, QD::Sizing_fit::shapes);
     EXPECT_EQ(q.bow_ties, 0u);
     EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
+    EXPECT_EQ(r.remeshing.unmapped_samples, 0u); // the input's own map covers every rectangle
     EXPECT_LE(q.angle_deviation_deg, (std::max)(10.0, in.angle_deviation_deg + 1));
     EXPECT_GE(q.edge_ratio, (std::min)(0.60, in.edge_ratio - 0.05));
     EXPECT_LE((std::max)(to.rms, from.rms), 0.005 * diagonal);

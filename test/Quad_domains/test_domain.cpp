@@ -877,6 +877,7 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   const std::string summary = slurp(out / "summary.json");
   EXPECT_NE(summary.find("\"remesh\": {\"vertices\": " + std::to_string(remesh.number_of_vertices())), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"unmapped_samples\": "), std::string::npos) << summary;
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
 
   // Into the same folder, the belt of a cube (an annulus between two boundary loops without

@@ -41,6 +41,10 @@ struct Remesh_statistics
   /// sample made from the rectangle there), are not a counter-clockwise convex quadrilateral:
   /// folded in the parameter domain (only moved samples can make one).
   std::size_t folded_in_domain = 0;
+  /// Samples whose integer point lies in no parametrized triangle, each taken from the nearest
+  /// one instead: where the smoothed map does not cover the domain (0 when it is onto). Around
+  /// a singular corner such a gap leaves a quad there opened to nearly 180 degrees, or folded.
+  std::size_t unmapped_samples = 0;
 };
 
 namespace internal {
@@ -418,6 +422,8 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
     return CGAL::ORIGIN + p;
   };
   for(auto v : out.vertices()) out.point(v) = surface_point(hit[std::size_t(v)]);
+  Remesh_statistics statistics;
+  for(auto v : out.vertices()) statistics.unmapped_samples += hit[std::size_t(v)].depth < -1e-9 ? 1 : 0;
 
   std::vector<internal::Remesh_cell> cells; // per face
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r) {
@@ -437,7 +443,6 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
                                               {{std::size_t(grid(i, j)), std::size_t(grid(i + 1, j)), std::size_t(grid(i + 1, j + 1)), std::size_t(grid(i, j + 1))}}});
       }
   }
-  Remesh_statistics statistics;
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::unfold_quads), true))
     statistics.moved_samples = internal::unfold_quads(out, domain, locator, cells, site, hit, surface_point);
   for(auto f : out.faces())
