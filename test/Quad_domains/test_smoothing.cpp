@@ -10,6 +10,7 @@
 #include <CGAL/Quad_domains/Interpolation_domain.h>
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/parametrize_over_quad_domain.h>
+#include <CGAL/Quad_domains/read_quad_mesh.h>
 #include <CGAL/Quad_domains/smooth_quad_domain_parametrization.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -285,6 +287,67 @@ TEST(Smoothing, APassFoldsNoTriangleThatWasNotFolded)
       std::cout << c->name << (amount > 0 ? ", jittered" : "") << ": " << initially << " folded triangles, "
                 << folded(lay_all(*c, p)).size() << " after 6 passes\n";
     }
+}
+
+// The singular corners (interior nodes of valence other than 4) whose corner point no triangle
+// holds, every triangle laid in the corner's Vertex domain (the cone point is its origin; on a
+// triangle's border or at its corner counts).
+std::vector<std::size_t> uncovered_corners(const QD::Quad_domain& d, const QD::Quad_domain_parametrization& p)
+{
+  const QD::Interpolation_domains domains(d);
+  std::vector<std::size_t> uncovered;
+  for(std::size_t n = 0; n < d.number_of_nodes(); ++n) {
+    if(d.node_valence(n) == 4 || d.is_boundary_node(n)) continue;
+    bool covered = false;
+    for(std::size_t t = 0; t < p.triangles.size() && !covered; ++t) {
+      const auto& v = p.triangles[t].vertices;
+      const QD::Laid_triangle l = domains.lay_in(domains.vertex_domain(n), {{p.vertex_points[v[0]], p.vertex_points[v[1]], p.vertex_points[v[2]]}});
+      if(l.domain == QD::Laid_triangle::none) continue;
+      const double sign = l.signed_area() < 0 ? -1 : 1;
+      covered = true;
+      for(unsigned k = 0; k < 3; ++k) {
+        const auto &a = l.uv[k], &b = l.uv[(k + 1) % 3];
+        covered = covered && sign * (a[0] * b[1] - a[1] * b[0]) >= -1e-12 * std::hypot(a[0], a[1]) * std::hypot(b[0], b[1]);
+      }
+    }
+    if(!covered) uncovered.push_back(n);
+  }
+  return uncovered;
+}
+
+// No pass uncovers a singular corner's point: a chart that shows only some of the corner's
+// rectangles (it lies on the chart's border) cannot see a triangle leave it. On drillhole
+// simplified and mapped afresh at its final sizes, the first pass uncovered a valence-3 corner
+// (the remesh's sample there then lay in no triangle, in a quad opened to 180 degrees).
+TEST(Smoothing, NoPassUncoversASingularCorner)
+{
+  for(const auto& c : cases()) {
+    SCOPED_TRACE(c->name);
+    QD::Quad_domain_parametrization p;
+    const auto s = c->smoother(p);
+    EXPECT_TRUE(uncovered_corners(c->domain(), p).empty());
+    for(std::size_t pass = 0; pass < 6; ++pass) {
+      s->smooth_pass(pass);
+      EXPECT_TRUE(uncovered_corners(c->domain(), p).empty()) << "pass " << pass;
+    }
+  }
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / "drillhole_quad.off").string(), m).has_errors());
+  const QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(m);
+  ASSERT_TRUE(r.has_domain) << r.domain_error;
+  QD::Quad_domain_parametrization p = QD::parametrize_over_quad_domain(r.simplified_graph, r.domain);
+  EXPECT_TRUE(uncovered_corners(r.domain, p).empty());
+  Smoother s(r.simplified_graph, r.domain, p, get(CGAL::vertex_point, m));
+  s.prepare(No_creases(), QD::Feature_handling::none, 1.0);
+  std::size_t corners = 0;
+  for(std::size_t n = 0; n < r.domain.number_of_nodes(); ++n) corners += r.domain.node_valence(n) != 4 && !r.domain.is_boundary_node(n) ? 1 : 0;
+  for(std::size_t pass = 0; pass < 6; ++pass) {
+    s.smooth_pass(pass);
+    const std::vector<std::size_t> uncovered = uncovered_corners(r.domain, p);
+    EXPECT_TRUE(uncovered.empty()) << "pass " << pass << ": " << uncovered.size() << " of " << corners << " singular corners uncovered, the first node " << (uncovered.empty() ? 0 : uncovered[0]);
+  }
+  std::cout << "drillhole: " << r.domain.number_of_rectangles() << " rectangles, " << corners << " singular corners covered after 6 passes\n";
 }
 
 TEST(Smoothing, OnlyTheFreeVerticesOfAPassMove)

@@ -281,6 +281,24 @@ public:
     for(auto v : vertices(m_mesh)) m_on_mesh_boundary[m_graph.indices()(v)] = is_border(v, m_mesh) ? 1 : 0;
     m_home.resize(m_points.size());
     for(std::size_t v = 0; v < m_points.size(); ++v) m_home[v] = m_points[v].rectangle;
+    find_cones_on_borders();
+  }
+
+  // Per interpolation domain, the singular corners (interior nodes of valence n != 4) on its
+  // chart's border: corners of its pieces, but not a Vertex domain's own node. No chart shows
+  // such a corner's neighbourhood (its other rectangles are missing), so a move there of the
+  // triangles around it can leave the corner point uncovered (hold_torn_triangles()).
+  void find_cones_on_borders()
+  {
+    m_cones_on_border.assign(m_domains.size(), std::vector<std::size_t>());
+    for(std::size_t r = 0; r < m_domain.number_of_rectangles(); ++r)
+      for(std::size_t n : m_domain.rectangle(r).corners) {
+        if(m_domain.node_valence(n) == 4 || m_domain.is_boundary_node(n)) continue;
+        for(std::size_t e : m_domains.domains_of_rectangle(r)) {
+          std::vector<std::size_t>& cones = m_cones_on_border[e];
+          if(e != m_domains.vertex_domain(n) && std::find(cones.begin(), cones.end(), n) == cones.end()) cones.push_back(n);
+        }
+      }
   }
 
   // The smoothing energy of triangle t at a, b, c in `chart`: its area times (1 / sin theta)
@@ -401,11 +419,52 @@ public:
     if(!hold_torn_triangles()) return;
     m_trial.assign(m_touched.size(), Laid_triangle());
     m_trial_pulled.assign(m_free.size(), 0);
+    watch_cones();
     m_before = tally_laid();
     solve_in_chart();
     search_toward_target();
     descend_vertices();
     for(std::size_t v : m_free) m_local[v] = none;
+  }
+
+  // The singular corners on this chart's border that its touched triangles cover, as their
+  // Vertex domains lay them, and per corner those of the touched triangles that it lays. No
+  // move may uncover such a corner (uncovered_cones()): the chart does not show the corner's
+  // other rectangles, so it cannot see a triangle pass over the cone point, and a remesh's
+  // sample there would lie in no triangle.
+  void watch_cones()
+  {
+    m_watched_cones.clear();
+    for(std::size_t n : m_cones_on_border[m_chart]) {
+      const std::size_t e = m_domains.vertex_domain(n);
+      std::vector<std::size_t> laid;
+      bool covered = false;
+      for(std::size_t t : m_touched) {
+        const Laid_triangle l = lay_in(e, t);
+        if(l.domain == Laid_triangle::none) continue;
+        laid.push_back(t);
+        covered = covered || covers_cone(l);
+      }
+      if(covered) m_watched_cones.push_back({e, std::move(laid)});
+    }
+  }
+
+  // How many watched corners no triangle covers now.
+  std::size_t uncovered_cones() const
+  {
+    std::size_t n = 0;
+    for(const auto& w : m_watched_cones) {
+      bool covered = false;
+      for(std::size_t k = 0; k < w.second.size() && !covered; ++k) covered = covers_cone(lay_in(w.first, w.second[k]));
+      n += covered ? 0 : 1;
+    }
+    return n;
+  }
+
+  Laid_triangle lay_in(std::size_t e, std::size_t t) const
+  {
+    const auto& tv = m_triangles[t].vertices;
+    return m_domains.lay_in(e, {{m_points[tv[0]], m_points[tv[1]], m_points[tv[2]]}});
   }
 
   // A triangle torn in this chart (a corner that the chart shows twice, on a side glued to
@@ -701,6 +760,18 @@ public:
 
 private:
   static bool flipped(const Laid_triangle& l) { return l.domain != Laid_triangle::none && l.signed_area() < 0; }
+  // Whether a triangle laid in a Vertex domain holds the chart's origin, the cone point (on its
+  // border or at a corner too).
+  static bool covers_cone(const Laid_triangle& l)
+  {
+    if(l.domain == Laid_triangle::none) return false;
+    const double orientation = l.signed_area() < 0 ? -1 : 1;
+    for(unsigned k = 0; k < 3; ++k) {
+      const auto &a = l.uv[k], &b = l.uv[(k + 1) % 3];
+      if(orientation * (a[0] * b[1] - a[1] * b[0]) < -1e-12 * std::hypot(a[0], a[1]) * std::hypot(b[0], b[1])) return false;
+    }
+    return true;
+  }
 
   Laid_triangle lay(std::size_t t) const
   {
@@ -810,6 +881,7 @@ private:
       x.energy += m_trial_pulled[i] = m_snaps.penalty(m_free[i], m_points[m_free[i]]);
       x.unlaid += off_domain(m_points[m_free[i]]) ? 1 : 0; // never taken: none is off before
     }
+    x.unlaid += uncovered_cones(); // never taken either: all are covered before
     return x;
   }
 
@@ -845,6 +917,8 @@ private:
   std::vector<double> m_pulled;                       // snapping penalty where it is now
   std::vector<char> m_on_mesh_boundary;               // never moves
   std::vector<std::size_t> m_home;                    // its rectangle before smoothing
+  std::vector<std::vector<std::size_t>> m_cones_on_border; // per interpolation domain: find_cones_on_borders()
+  std::vector<std::pair<std::size_t, std::vector<std::size_t>>> m_watched_cones; // of the chart being moved: watch_cones()
 
   // The latest pass's partition, and the chart being moved: its domain, its free vertices (less
   // those held by torn triangles) and their triangles.
