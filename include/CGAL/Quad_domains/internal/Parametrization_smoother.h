@@ -287,7 +287,7 @@ public:
   // Per interpolation domain, the singular corners (interior nodes of valence n != 4) on its
   // chart's border: corners of its pieces, but not a Vertex domain's own node. No chart shows
   // such a corner's neighbourhood (its other rectangles are missing), so a move there of the
-  // triangles around it can leave the corner point uncovered (hold_torn_triangles()).
+  // triangles around it can leave the corner point uncovered (watch_cones()).
   void find_cones_on_borders()
   {
     m_cones_on_border.assign(m_domains.size(), std::vector<std::size_t>());
@@ -461,12 +461,6 @@ public:
     return n;
   }
 
-  Laid_triangle lay_in(std::size_t e, std::size_t t) const
-  {
-    const auto& tv = m_triangles[t].vertices;
-    return m_domains.lay_in(e, {{m_points[tv[0]], m_points[tv[1]], m_points[tv[2]]}});
-  }
-
   // A triangle torn in this chart (a corner that the chart shows twice, on a side glued to
   // the chart's own border, and whose copy here is not the triangle's) holds its corners.
   // Whether a vertex is left free.
@@ -476,7 +470,7 @@ public:
     bool torn = false;
     for(std::size_t t : m_touched) {
       const auto& tv = m_triangles[t].vertices;
-      const Laid_triangle here = m_domains.lay_in(m_chart, {{m_points[tv[0]], m_points[tv[1]], m_points[tv[2]]}});
+      const Laid_triangle here = lay_in(m_chart, t);
       bool same = here.domain != Laid_triangle::none;
       for(unsigned c = 0; c < 3 && same; ++c) {
         const P2 q = chart_point(tv[c]);
@@ -777,6 +771,12 @@ private:
   {
     const auto& v = m_triangles[t].vertices;
     return m_domains.lay({{m_points[v[0]], m_points[v[1]], m_points[v[2]]}});
+  }
+  // Triangle t where its points are now, in domain e (none if e does not hold it).
+  Laid_triangle lay_in(std::size_t e, std::size_t t) const
+  {
+    const auto& tv = m_triangles[t].vertices;
+    return m_domains.lay_in(e, {{m_points[tv[0]], m_points[tv[1]], m_points[tv[2]]}});
   }
 
   // Whether p is on the border of its rectangle.
