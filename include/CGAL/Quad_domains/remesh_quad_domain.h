@@ -20,10 +20,12 @@
 #include <CGAL/boost/graph/properties.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -108,19 +110,55 @@ bool is_movable_node(const Separatrix_graph<PolygonMesh>& graph, const Quad_doma
   return true;
 }
 
-// Whether the samples of `cell` make a counter-clockwise convex quadrilateral in the chart of
-// its rectangle.
-inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& cell, const std::vector<Sample_site>& site)
+// How far the samples of `cell` are from folding in the chart of its rectangle: the least sine
+// of the turn at its four corners, positive where they make a counter-clockwise convex
+// quadrilateral (as quad_fold_margin() measures a quad in 3D).
+inline double domain_fold_margin(const Quad_domain& domain, const Remesh_cell& cell, const std::vector<Sample_site>& site)
 {
   std::array<std::array<double, 2>, 4> p;
   const double offsets[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for(unsigned k = 0; k < 4; ++k)
     p[k] = sample_in_rectangle(domain, site[cell.vertices[k]], cell.rectangle, {{cell.i + offsets[k][0], cell.j + offsets[k][1]}});
+  double margin = 1;
   for(unsigned k = 0; k < 4; ++k) {
     const auto &a = p[k], &b = p[(k + 1) % 4], &c = p[(k + 2) % 4];
-    if(!((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) > 0)) return false;
+    const double u[2] = {b[0] - a[0], b[1] - a[1]}, v[2] = {c[0] - b[0], c[1] - b[1]};
+    const double length = std::sqrt((u[0] * u[0] + u[1] * u[1]) * (v[0] * v[0] + v[1] * v[1]));
+    margin = (std::min)(margin, length > 0 ? (u[0] * v[1] - u[1] * v[0]) / length : -1.0);
   }
-  return true;
+  return margin;
+}
+
+inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& cell, const std::vector<Sample_site>& site)
+{
+  return domain_fold_margin(domain, cell, site) > 0;
+}
+
+// quad_fold_margin() of the face `f` of `mesh`, a quad.
+template <class Remesh>
+double fold_margin_in_3d(const Remesh& mesh, typename Remesh::Face_index f)
+{
+  std::array<typename Remesh::Point, 4> p;
+  std::size_t n = 0;
+  for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[n++ % 4] = mesh.point(v);
+  return quad_fold_margin(p);
+}
+
+// The folds of the quads of `mesh`: first bow ties in 3D and quads folded in the domain (the
+// folds a remesh must not have), then the other quads with a corner turned against their normal.
+template <class Remesh>
+std::array<std::size_t, 2> count_folds(const Remesh& mesh, const Quad_domain& domain, const std::vector<Remesh_cell>& cells,
+                                       const std::vector<Sample_site>& site)
+{
+  std::array<std::size_t, 2> n{{0, 0}};
+  for(auto f : mesh.faces()) {
+    std::array<typename Remesh::Point, 4> p;
+    std::size_t k = 0;
+    for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[k++ % 4] = mesh.point(v);
+    if(is_bow_tie(p) || !is_convex_in_domain(domain, cells[std::size_t(f)], site)) ++n[0];
+    else if(!(quad_fold_margin(p) > 0)) ++n[1];
+  }
+  return n;
 }
 
 // Moves samples of folded quads within 0.45 units of their integer point (across a side if
@@ -128,32 +166,31 @@ inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& ce
 // unfold: folded quads by measure_quad_mesh()'s two tests, a corner turned against the quad's
 // normal and a bow tie. Each such sample in turn goes to the best position of a grid over its
 // reach, then of finer steps around that: the fewest folded quads around it (in 3D, and in the
-// domain: is_convex_in_domain()), then the widest least margin (quad_fold_margin()), if that is
-// better than where it is. The samples tried are
+// domain: is_convex_in_domain()), then the margins in either (quad_fold_margin(),
+// domain_fold_margin()): the widest least one, or with `floor` > 0 the least sum of squared
+// shortfalls below `floor`, which can widen several quads at once; if that is better than where
+// it is. The samples tried are
 // those of folded quads, then also those of up to two rings of quads around them when no move
 // helps. Returns the number of samples moved.
 template <class Remesh, class Hit, class SurfacePoint>
 std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator,
                          const std::vector<Remesh_cell>& cells, std::vector<Sample_site>& site, std::vector<Hit>& hit,
-                         const SurfacePoint& surface_point)
+                         const SurfacePoint& surface_point, double floor)
 {
   typedef typename Remesh::Vertex_index Vertex;
   typedef typename Remesh::Face_index Face;
-  typedef typename Remesh::Point Point;
-  auto turn = [&](Face f) {
-    std::array<Point, 4> p;
-    std::size_t n = 0;
-    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[n++ % 4] = mesh.point(v);
-    return quad_fold_margin(p);
-  };
-  // Fewer folded quads around v, in 3D or in the domain, then a wider least margin.
+  auto turn = [&](Face f) { return fold_margin_in_3d(mesh, f); };
+  // Fewer folded quads around v, in 3D or in the domain, then by the margins of both (by the
+  // margin in 3D alone, a quad could trade its fold in 3D for one in the domain): the least one,
+  // or with a floor, the sum of their squared shortfalls below it.
   auto around = [&](Vertex v) {
-    std::pair<std::size_t, double> s{0, 1};
+    std::pair<std::size_t, double> s{0, floor > 0 ? 0 : 1};
     for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
       if(f == Remesh::null_face()) continue;
-      const double t = turn(f);
-      s.first += (t > 0 ? 0 : 1) + (is_convex_in_domain(domain, cells[std::size_t(f)], site) ? 0 : 1);
-      s.second = (std::min)(s.second, t);
+      const double t = turn(f), d = domain_fold_margin(domain, cells[std::size_t(f)], site);
+      s.first += (t > 0 ? 0 : 1) + (d > 0 ? 0 : 1);
+      if(floor > 0) s.second -= (t < floor ? (floor - t) * (floor - t) : 0) + (d < floor ? (floor - d) * (floor - d) : 0);
+      else s.second = (std::min)({s.second, t, d});
     }
     return s;
   };
@@ -235,6 +272,43 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
     else if(++ring > 2) break;
   }
   return std::size_t(std::count(moved.begin(), moved.end(), char(1)));
+}
+
+// unfold_quads() with each floor from the integer points: each is a greedy local search, and
+// none unties every quad that another does. Keeps the outcome with the fewest bow ties and quads
+// folded in the domain, then the fewest other folded quads (count_folds()), then the fewest
+// samples moved; returns that number.
+template <class Remesh, class Hit, class SurfacePoint>
+std::size_t unfold_quads_by_every_floor(Remesh& mesh, const Quad_domain& domain, const Parametrization_locator& locator,
+                                        const std::vector<Remesh_cell>& cells, std::vector<Sample_site>& site,
+                                        std::vector<Hit>& hit, const SurfacePoint& surface_point)
+{
+  typedef std::tuple<std::vector<typename Remesh::Point>, std::vector<Sample_site>, std::vector<Hit>> State;
+  auto state = [&] {
+    State x{{}, site, hit};
+    for(auto v : mesh.vertices()) std::get<0>(x).push_back(mesh.point(v));
+    return x;
+  };
+  auto restore = [&](const State& x) {
+    for(auto v : mesh.vertices()) mesh.point(v) = std::get<0>(x)[std::size_t(v)];
+    site = std::get<1>(x);
+    hit = std::get<2>(x);
+  };
+  const State start = state();
+  State best;
+  std::tuple<std::size_t, std::size_t, std::size_t> least{std::numeric_limits<std::size_t>::max(), 0, 0};
+  for(double floor : {0.0, 0.1, 0.3, 0.5, 0.8}) {
+    restore(start);
+    const std::size_t moved = unfold_quads(mesh, domain, locator, cells, site, hit, surface_point, floor);
+    const std::array<std::size_t, 2> folds = count_folds(mesh, domain, cells, site);
+    const std::tuple<std::size_t, std::size_t, std::size_t> outcome{folds[0], folds[1], moved};
+    if(outcome < least) {
+      least = outcome;
+      best = state();
+    }
+  }
+  restore(best);
+  return std::get<2>(least);
 }
 
 // The samples on the unglued sides, on the input's boundary: each between the two boundary
@@ -444,7 +518,7 @@ Remesh_statistics remesh_quad_domain(const Separatrix_graph<PolygonMesh>& graph,
       }
   }
   if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::unfold_quads), true))
-    statistics.moved_samples = internal::unfold_quads(out, domain, locator, cells, site, hit, surface_point);
+    statistics.moved_samples = internal::unfold_quads_by_every_floor(out, domain, locator, cells, site, hit, surface_point);
   for(auto f : out.faces())
     statistics.folded_in_domain += internal::is_convex_in_domain(domain, cells[std::size_t(f)], site) ? 0 : 1;
   remesh = std::move(out);
