@@ -5,7 +5,8 @@
 // stage failing, and issue 16's bounds: no 3D bow tie and no quad folded in the parameter domain,
 // the mean angle deviation at most max(10, input's + 1) degrees, the mean edge ratio at least
 // min(0.60, input's - 0.05), and the distance between remesh and input both ways at most 0.5 %
-// of the diagonal in RMS and 2 % at the maximum.
+// of the diagonal in RMS and 2 % at the maximum. Then the simplified layouts at the default
+// settings, at both densities: every invariant, and no fold by either definition.
 #include "remesh_checks.h"
 #include "test_support.h"
 
@@ -46,13 +47,19 @@ std::vector<std::string> corpus_files()
 class Corpus_mesh : public ::testing::TestWithParam<std::string>
 {};
 
+// Reads the corpus mesh `name` into `m`; false when it has 10,000 faces or more.
+bool read_small_corpus_mesh(const std::string& name, Mesh& m)
+{
+  const std::string file = (std::filesystem::path(QUAD_DOMAINS_DATA_DIR) / name).string();
+  EXPECT_FALSE(QD::read_quad_mesh(file, m).has_errors()) << file;
+  return m.number_of_faces() > 0 && m.number_of_faces() < 10000;
+}
+
 TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
-  const std::string file = (std::filesystem::path(QUAD_DOMAINS_DATA_DIR) / GetParam()).string();
   Mesh m;
-  ASSERT_FALSE(QD::read_quad_mesh(file, m).has_errors()) << file;
-  if(m.number_of_faces() >= 10000) GTEST_SKIP() << GetParam() << ": 10,000 faces or more, measured by benchmark_corpus";
+  if(!read_small_corpus_mesh(GetParam(), m)) GTEST_SKIP() << GetParam() << ": 10,000 faces or more, measured by benchmark_corpus";
   const double diagonal = bbox_diagonal(m);
   for(double edge_factor : {1.0, 0.5}) {
     const std::string name = GetParam() + (edge_factor == 1.0 ? "" : ", half the edge length");
@@ -83,6 +90,40 @@ TEST_P(Corpus_mesh, InputLayoutRemeshedAtTwoDensities)
     EXPECT_GE(q.edge_ratio, (std::min)(0.60, in.edge_ratio - 0.05));
     EXPECT_LE((std::max)(to.rms, from.rms), 0.005 * diagonal);
     EXPECT_LE((std::max)(to.max, from.max), 0.02 * diagonal);
+  }
+}
+
+// The simplified layout at the default settings, at the default edge length and at half of it:
+// every invariant of the remesh, and no 3D bow tie and no quad folded in the parameter domain.
+// The strained strips of these layouts (a side class tying lengths far apart) fold a quad here
+// and there at integer points, and one greedy unfolding search does not untie them all (by the
+// least margin in 3D alone, aquadom, otter, elephant and bimba_qf10000 kept a bow tie or a fold
+// in the domain); the remesh keeps the best of five (remesh_quad_domain.h). Angle deviation and
+// edge ratio are printed against issue 16's bounds, which depend on the layout (issue 17).
+TEST_P(Corpus_mesh, SimplifiedLayoutRemeshedWithoutFolds)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  if(!read_small_corpus_mesh(GetParam(), m)) GTEST_SKIP() << GetParam() << ": 10,000 faces or more, measured by benchmark_corpus";
+  for(double edge_factor : {1.0, 0.5}) {
+    const std::string name = GetParam() + (edge_factor == 1.0 ? "" : ", half the edge length");
+    SCOPED_TRACE(name);
+    std::vector<QD::Domain_point> points;
+    std::optional<QD::Quad_domain_result<Mesh>> result;
+    ASSERT_NO_THROW(result.emplace(run_pipeline(m, edge_factor, points)));
+    const QD::Quad_domain_result<Mesh>& r = *result;
+    ASSERT_TRUE(r.has_domain) << r.domain_error;
+    EXPECT_LE(r.after.patches, r.before.patches);
+    const Remesh_check c = expect_valid_result(name, m, r, points);
+    const QD::Quad_mesh_quality &q = c.quality, &in = c.input;
+    const bool within = q.angle_deviation_deg <= (std::max)(10.0, in.angle_deviation_deg + 1) &&
+                        q.edge_ratio >= (std::min)(0.60, in.edge_ratio - 0.05);
+    std::cout << name << ": " << r.before.patches << " -> " << r.after.patches << " patches, bow ties " << q.bow_ties
+              << ", folded in the domain " << r.remeshing.folded_in_domain << ", moved samples " << r.remeshing.moved_samples
+              << "; angle deviation " << q.angle_deviation_deg << " (input " << in.angle_deviation_deg << "), edge ratio "
+              << q.edge_ratio << " (input " << in.edge_ratio << ")" << (within ? "" : ", outside issue 16's bounds") << "\n";
+    EXPECT_EQ(q.bow_ties, 0u);
+    EXPECT_EQ(r.remeshing.folded_in_domain, 0u);
   }
 }
 

@@ -38,7 +38,7 @@ struct Smoothing_statistics
   /// Per pass, how many Vertex, Edge and Face domains its partition had.
   std::vector<std::array<std::size_t, 3>> partition;
   std::vector<std::size_t> free_vertices; ///< per pass, the vertices free to move
-  std::size_t flipped_before = 0;         ///< triangles of negative area in the initial parametrization
+  std::size_t flipped_before = 0;         ///< triangles folded (clockwise by more than rounding) in the initial parametrization
   std::size_t flipped_after = 0;          ///< and after smoothing
   std::size_t unlaid = 0;                 ///< triangles whose corners share no interpolation domain (after smoothing)
   std::size_t moved_to_other_rectangle = 0; ///< vertices that ended in another rectangle

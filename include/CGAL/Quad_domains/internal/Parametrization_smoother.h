@@ -753,7 +753,20 @@ public:
   const std::vector<Laid_triangle>& laid_triangles() const { return m_laid; }
 
 private:
-  static bool flipped(const Laid_triangle& l) { return l.domain != Laid_triangle::none && l.signed_area() < 0; }
+  // Folded: clockwise by more than rounding. Where a separatrix turns at a regular vertex, two
+  // edges of one quad lie on a side, and a triangle of it has its three corners there: flat in
+  // any map, it can come out of a turned chart (a Vertex domain's power map) a rounding error
+  // clockwise, as Interpolation_domains::lay() takes it for flat too.
+  static bool flipped(const Laid_triangle& l)
+  {
+    if(l.domain == Laid_triangle::none) return false;
+    double longest = 0;
+    for(unsigned k = 0; k < 3; ++k) {
+      const auto &a = l.uv[k], &b = l.uv[(k + 1) % 3];
+      longest = (std::max)(longest, (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]));
+    }
+    return l.signed_area() < -1e-12 * longest;
+  }
   // Whether a triangle laid in a Vertex domain holds the chart's origin, the cone point (on its
   // border or at a corner too).
   static bool covers_cone(const Laid_triangle& l)
