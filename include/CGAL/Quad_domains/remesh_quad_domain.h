@@ -134,14 +134,14 @@ inline bool is_convex_in_domain(const Quad_domain& domain, const Remesh_cell& ce
   return domain_fold_margin(domain, cell, site) > 0;
 }
 
-// quad_fold_margin() of the face `f` of `mesh`, a quad.
+// The points of the face `f` of `mesh`, a quad.
 template <class Remesh>
-double fold_margin_in_3d(const Remesh& mesh, typename Remesh::Face_index f)
+std::array<typename Remesh::Point, 4> quad_points(const Remesh& mesh, typename Remesh::Face_index f)
 {
   std::array<typename Remesh::Point, 4> p;
   std::size_t n = 0;
   for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[n++ % 4] = mesh.point(v);
-  return quad_fold_margin(p);
+  return p;
 }
 
 // The folds of the quads of `mesh`: first bow ties in 3D and quads folded in the domain (the
@@ -152,9 +152,7 @@ std::array<std::size_t, 2> count_folds(const Remesh& mesh, const Quad_domain& do
 {
   std::array<std::size_t, 2> n{{0, 0}};
   for(auto f : mesh.faces()) {
-    std::array<typename Remesh::Point, 4> p;
-    std::size_t k = 0;
-    for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[k++ % 4] = mesh.point(v);
+    const auto p = quad_points(mesh, f);
     if(is_bow_tie(p) || !is_convex_in_domain(domain, cells[std::size_t(f)], site)) ++n[0];
     else if(!(quad_fold_margin(p) > 0)) ++n[1];
   }
@@ -179,7 +177,7 @@ std::size_t unfold_quads(Remesh& mesh, const Quad_domain& domain, const Parametr
 {
   typedef typename Remesh::Vertex_index Vertex;
   typedef typename Remesh::Face_index Face;
-  auto turn = [&](Face f) { return fold_margin_in_3d(mesh, f); };
+  auto turn = [&](Face f) { return quad_fold_margin(quad_points(mesh, f)); };
   // Fewer folded quads around v, in 3D or in the domain, then by the margins of both (by the
   // margin in 3D alone, a quad could trade its fold in 3D for one in the domain): the least one,
   // or with a floor, the sum of their squared shortfalls below it.
