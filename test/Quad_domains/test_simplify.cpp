@@ -284,6 +284,35 @@ TEST(Simplify, BudgetKeepsAConsistentGraph)
   EXPECT_EQ(g.number_of_patches(), 408u); // nothing done: the input graph stays
 }
 
+// spot_qf1500 (QuadriFlow: separatrices cross at 1411 of its 1469 vertices) has no cycle within
+// 200 moves: every search of the first scan was cut by the budget, and the run used to end there
+// with the input's 1467 patches. The budget doubles while the first scan finds nothing for want
+// of moves; a reference prototype under the same rules reaches 1099 patches. Where the first
+// scan closes a cycle (fandisk) the budget never changes, nor does the result.
+TEST(Simplify, BudgetDoublesWhileTheFirstScanFindsNothing)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / ".." / "wild" / "spot_qf1500_quad.obj").string(), m).has_errors());
+  Graph g = QD::extract_separatrix_graph(m);
+  ASSERT_EQ(g.number_of_patches(), 1467u);
+  const auto st = simplify_checked(m, g, QD::parameters::drift_weight(5.0));
+  std::cout << "spot_qf1500: 1467 -> " << g.number_of_patches() << " patches in " << st.cycles << " cycles, "
+            << st.budget_doublings << " doublings of the per-cycle budget\n";
+  EXPECT_GE(st.budget_doublings, 1u);
+  EXPECT_LE(g.number_of_patches(), 1100u);
+  Graph fixed = QD::extract_separatrix_graph(m);
+  const auto st_fixed = QD::simplify_separatrix_graph(fixed, QD::parameters::moves_per_cycle(std::size_t(200) << st.budget_doublings));
+  EXPECT_EQ(fixed.number_of_patches(), g.number_of_patches()) << "the doubled budget from the start";
+  EXPECT_EQ(st_fixed.budget_doublings, 0u);
+
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
+  Graph f = QD::extract_separatrix_graph(m);
+  const auto sf = QD::simplify_separatrix_graph(f);
+  EXPECT_EQ(sf.budget_doublings, 0u);
+  EXPECT_EQ(f.number_of_patches(), 66u);
+}
+
 TEST(Simplify, FreezeKeepsCreaseSeparatrices)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);

@@ -44,7 +44,10 @@ struct Simplification_statistics
   std::size_t path_searches = 0;  ///< mesh-level searches for new separatrices
   std::size_t open_corridors = 0; ///< searches whose corridor could not be walked (every separatrix tried)
   std::size_t rejected_as_seen = 0; ///< moves rejected by the configuration table
-  std::size_t cycle_budget_hits = 0; ///< searches cut by `moves_per_cycle`
+  std::size_t cycle_budget_hits = 0; ///< searches cut by the per-cycle budget
+  /// Times the first scan found no cycle while some search was cut by the per-cycle budget,
+  /// which was then doubled for the whole run (to 8 times `moves_per_cycle` at most).
+  std::size_t budget_doublings = 0;
   bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
   Budget exhausted_budget = Budget::none; ///< which of them did
   /// Total energy `k * drift + extension` of the separatrices before the run, in mean edge lengths.
@@ -82,6 +85,7 @@ class Graph_simplifier
   // Energies are sums of many edge terms; a change below this is no change (Sec. 3.4: strictly negative).
   static constexpr double energy_tolerance = 1e-7;
   static constexpr std::size_t first_moves = 3; // continuations the first searches of a step look for
+  static constexpr std::size_t max_budget_doublings = 3; // the per-cycle budget grows to 8 times at most
 
 public:
   struct Settings
@@ -117,9 +121,11 @@ public:
     remember();
 
     std::size_t resume_at = 0;
+    cycle_budget_ = settings_.moves_per_cycle;
     for(;;) {
       std::vector<Id> openings = opening_order();
       bool success = false;
+      const std::size_t hits_before = stats_.cycle_budget_hits;
       const std::size_t first = settings_.opening_scan == Opening_scan::resume ? resume_at % (std::max<std::size_t>)(openings.size(), 1) : 0;
       for(std::size_t i = 0; i < openings.size() && !stats_.budget_exhausted; ++i) {
         const std::size_t at = (first + i) % openings.size();
@@ -139,6 +145,22 @@ public:
           r.openings = openings.size();
           settings_.progress(r);
         }
+      }
+      // The budget adapts to the mesh: while the first scan finds no cycle only because searches
+      // ran out of moves (a fully crossed mesh, where a cycle may need 300 moves), the run starts
+      // again with twice the budget. The openings cut by the budget are tried again, the others
+      // would fail the same way, and the configurations their searches met are forgotten, else
+      // each retry would stop at its first move. Meshes whose first scan closes a cycle are
+      // simplified exactly as with the budget given.
+      if(!success && !stats_.budget_exhausted && stats_.cycles == 0 && stats_.cycle_budget_hits > hits_before &&
+         stats_.budget_doublings < max_budget_doublings) {
+        ++stats_.budget_doublings;
+        cycle_budget_ *= 2;
+        for(Id s = 0; s < failed_.size(); ++s)
+          if(failed_[s].valid && failed_[s].cut_by_budget) forget_failure(failed_[s]);
+        seen_.clear();
+        remember();
+        continue;
       }
       if(!success || stats_.budget_exhausted) break;
       ++stats_.cycles;
@@ -169,10 +191,15 @@ public:
   }
 
 private:
+  // P - X - B/2 stays as it is (Euler), with X the crossings and B the free ends.
+  std::size_t patches() const
+  {
+    return std::size_t((2 * long(layout_.crossing_count()) + long(layout_.free_end_count()) + settings_.patch_offset) / 2);
+  }
+
   Cycle_report report() const
   {
-    return Cycle_report{stats_.cycles, layout_.total_energy(), layout_.alive_count(), layout_.crossing_count(),
-                        std::size_t((2 * long(layout_.crossing_count()) + long(layout_.free_end_count()) + settings_.patch_offset) / 2),
+    return Cycle_report{stats_.cycles, layout_.total_energy(), layout_.alive_count(), layout_.crossing_count(), patches(),
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()};
   }
 
@@ -182,6 +209,13 @@ private:
     Id deleted = none; // killed by the move (opening, continuation)
     Id created = none; // added by the move (continuation, closing)
     halfedge_descriptor open[2]; // the ports left open; open[1], or both, null when fewer
+  };
+
+  struct Failure
+  {
+    bool valid = false;
+    bool cut_by_budget = false; // a search ran out of moves: a larger budget might close a cycle
+    std::vector<std::uint32_t> footprint; // vertices its searches looked at
   };
 
   // Opening moves, the most energetic separatrix first: the largest decrease (Sec. 3.4).
@@ -241,12 +275,16 @@ private:
             changed_[layout_.indices()(target(h, layout_.mesh()))] = 1;
           }
     for(Failure& f : failed_)
-      if(f.valid && std::any_of(f.footprint.begin(), f.footprint.end(), [&](std::uint32_t v) { return changed_[v] != 0; })) {
-        f.valid = false;
-        kept_footprints_ -= f.footprint.size();
-        f.footprint.clear();
-        f.footprint.shrink_to_fit();
-      }
+      if(f.valid && std::any_of(f.footprint.begin(), f.footprint.end(), [&](std::uint32_t v) { return changed_[v] != 0; }))
+        forget_failure(f);
+  }
+
+  void forget_failure(Failure& f)
+  {
+    f.valid = false;
+    kept_footprints_ -= f.footprint.size();
+    f.footprint.clear();
+    f.footprint.shrink_to_fit();
   }
 
   bool try_cycle(Id opening)
@@ -256,6 +294,7 @@ private:
       p.search.record_footprint(settings_.retry_unchanged_openings ? nullptr : &p.footprint);
     }
     std::vector<Applied> stack;
+    const std::size_t hits_before = stats_.cycle_budget_hits;
     const bool closed = try_cycle(opening, stack);
     std::vector<std::uint32_t> footprint;
     for(Port_enumeration& p : ports_) {
@@ -268,7 +307,7 @@ private:
               kept_footprints_ + footprint.size() <= max_kept_footprints) {
       if(failed_.size() <= opening) failed_.resize(opening + 1);
       kept_footprints_ += footprint.size() - failed_[opening].footprint.size();
-      failed_[opening] = Failure{true, std::move(footprint)};
+      failed_[opening] = Failure{true, stats_.cycle_budget_hits > hits_before, std::move(footprint)};
     }
     return closed;
   }
@@ -307,7 +346,7 @@ private:
   bool depth_first(std::vector<Applied>& stack)
   {
     if(out_of_budget()) return false;
-    if(cycle_moves_ >= settings_.moves_per_cycle) {
+    if(cycle_moves_ >= cycle_budget_) {
       ++stats_.cycle_budget_hits;
       return false;
     }
@@ -390,7 +429,7 @@ private:
         undo(stack.back());
         stack.pop_back();
         ++stats_.rollbacks;
-        if(stats_.budget_exhausted || cycle_moves_ >= settings_.moves_per_cycle) return false;
+        if(stats_.budget_exhausted || cycle_moves_ >= cycle_budget_) return false;
       }
       if(!more) return false;
     }
@@ -466,12 +505,6 @@ private:
     bool open_corridor = false;
   };
 
-  struct Failure
-  {
-    bool valid = false;
-    std::vector<std::uint32_t> footprint; // vertices its searches looked at
-  };
-
   Layout& layout_;
   std::vector<Failure> failed_; // per opening separatrix
   // Footprints kept, in vertices: past the cap (256 MB) a failed opening is simply retried.
@@ -488,6 +521,7 @@ private:
   double cycle_start_energy_ = 0;
   std::size_t bare_loops_at_start_ = 0;
   std::size_t cycle_moves_ = 0;
+  std::size_t cycle_budget_ = 0; // moves_per_cycle, doubled while the first scan finds nothing for want of moves
 };
 
 } // namespace internal

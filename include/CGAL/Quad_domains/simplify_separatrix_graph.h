@@ -97,7 +97,9 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 ///     \cgalParamDefault{the mesh's points\, `get_const_property_map(CGAL::vertex_point\, graph.mesh())`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{moves_per_cycle}
-///     \cgalParamDescription{the moves the search of one cycle may perform before it gives up}
+///     \cgalParamDescription{the moves the search of one cycle may perform before it gives up; doubled
+///       for the whole run (up to 8 times) while the first scan of openings closes no cycle only
+///       because searches ran out of moves (`Simplification_statistics::budget_doublings`)}
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{200}
 ///   \cgalParamNEnd
