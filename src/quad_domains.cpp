@@ -18,6 +18,7 @@
 #include <CGAL/Quad_domains/write_separatrices_OBJ.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -94,7 +95,8 @@ const std::map<std::string, std::string> command_help = {
      "    separatrices_before.obj   the input's vertices, then one 'l' line per separatrix (port to port)\n"
      "    separatrices_after.obj    the same for the simplified graph\n"
      "    patches.ply               the input mesh with a per-face patch id and colour\n"
-     "    domain.json               the rectangles, their integer sizes and the gluing of their sides\n"
+     "    domain.json               the rectangles, their integer sizes, the gluing of their sides, their\n"
+     "                              opposite-side ratios, and each side class's size and spread\n"
      "    parametrization.csv       per input vertex (0-based): rectangle, u, v\n"
      "    remesh.obj                the quad remesh\n"
      "  The last three need every patch of the simplified graph to be a rectangle.\n"
@@ -114,7 +116,8 @@ const std::map<std::string, std::string> command_help = {
      "                        quads of strained layouts better, see the manual)\n"
      "  --no-unfold           keep every sample of the remesh at its integer point, even where four of\n"
      "                        them make a folded quad (by default such samples move a little to unfold it)\n"
-     "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200)\n"
+     "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200;\n"
+     "                        doubled, up to 8 times, while the first scan finds no cycle for want of moves)\n"
      "  --max-moves N         budget of moves for the whole run (default: none)\n"
      "  --time-limit S        budget of seconds for the simplification (default: none)\n"
      "  --opening-scan MODE   restart (default) or resume: where the next cycle's opening scan starts\n"
@@ -596,6 +599,18 @@ std::string budget_json(QD::Budget b)
   }
 }
 
+// Per rectangle, how far apart its opposite sides are on the surface (where the layout is strained).
+std::vector<std::array<double, 2>> opposite_side_ratios(const QD::Quad_domain_result<Mesh>& r)
+{
+  return QD::opposite_side_ratios(r.domain, QD::surface_side_lengths(r.domain, r.simplified_graph));
+}
+double largest_opposite_side_ratio(const QD::Quad_domain_result<Mesh>& r)
+{
+  double largest = 1;
+  for(const auto& pair : opposite_side_ratios(r)) largest = (std::max)({largest, pair[0], pair[1]});
+  return largest;
+}
+
 std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
 {
   if(!r.has_domain) return "{\"built\": false, \"why_not\": \"" + json_escape(r.domain_error) + "\"}";
@@ -603,7 +618,8 @@ std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
   os << std::setprecision(10) << "{\"built\": true, \"rectangles\": " << r.domain.number_of_rectangles()
      << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
      << ", \"sizing\": \"" << fit_name(r.sizing.fit) << "\""
-     << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread << "}";
+     << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread
+     << ", \"largest_opposite_side_ratio\": " << largest_opposite_side_ratio(r) << "}";
   return os.str();
 }
 
@@ -628,12 +644,15 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
 std::string domain_json(const QD::Quad_domain_result<Mesh>& r)
 {
   const QD::Quad_domain& d = r.domain;
+  const auto ratios = opposite_side_ratios(r);
   std::ostringstream os;
   os << "{\n  \"sides\": \"0: (0,0)-(w,0), 1: (w,0)-(w,h), 2: (w,h)-(0,h), 3: (0,h)-(0,0)\",\n  \"rectangles\": [\n";
   for(std::size_t i = 0; i < d.number_of_rectangles(); ++i) {
     const QD::Quad_domain::Rectangle& rect = d.rectangle(i);
     os << "    {\"id\": " << i << ", \"patch\": " << rect.patch << ", \"width\": " << rect.size[0]
-       << ", \"height\": " << rect.size[1] << ", \"corner_vertices\": [";
+       << ", \"height\": " << rect.size[1] << ", \"side_classes\": [" << d.side_class({i, 0}) << ", " << d.side_class({i, 1})
+       << "], \"opposite_side_ratios\": [" << ratios[i][0] << ", " << ratios[i][1]
+       << "], \"corner_vertices\": [";
     for(unsigned k = 0; k < 4; ++k)
       os << (k ? ", " : "") << r.simplified_graph.indices()(r.simplified_graph.node(rect.corners[k]).vertex);
     os << "], \"glued\": [";
@@ -646,6 +665,10 @@ std::string domain_json(const QD::Quad_domain_result<Mesh>& r)
     }
     os << "]}" << (i + 1 < d.number_of_rectangles() ? "," : "") << "\n";
   }
+  os << "  ],\n  \"side_classes\": [\n";
+  for(std::size_t c = 0; c < d.number_of_side_classes(); ++c)
+    os << "    {\"id\": " << c << ", \"size\": " << r.sizing.class_sizes[c] << ", \"spread\": " << r.sizing.class_spreads[c] << "}"
+       << (c + 1 < d.number_of_side_classes() ? "," : "") << "\n";
   os << "  ]\n}\n";
   return os.str();
 }
@@ -701,6 +724,7 @@ std::string report_html(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r,
     const auto rect = r.remesh.property_map<Mesh::Face_index, std::size_t>("f:rectangle").first;
     flatten(r.remesh, d.remesh, [&](Mesh::Face_index f) { return rect[f]; });
     for(std::size_t i = 0; i < r.domain.number_of_rectangles(); ++i) d.rectangles.push_back(r.domain.rectangle(i).size);
+    for(const auto& pair : opposite_side_ratios(r)) d.strain.push_back((std::max)(pair[0], pair[1]));
   }
   std::ostringstream os;
   T::write_report_html(os, d);
@@ -787,6 +811,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
      << "  \"open_corridors\": " << st.open_corridors << ",\n"
      << "  \"rejected_as_seen\": " << st.rejected_as_seen << ",\n"
      << "  \"cycle_budget_hits\": " << st.cycle_budget_hits << ",\n"
+     << "  \"budget_doublings\": " << st.budget_doublings << ",\n"
      << "  \"budget_exhausted\": " << (st.budget_exhausted ? "true" : "false") << ",\n"
      << "  \"exhausted_budget\": " << budget_json(st.exhausted_budget) << ",\n"
      << "  \"domain\": " << domain_summary_json(r) << ",\n"
@@ -900,7 +925,8 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
        << " rectangles mapped by their grids of the input's quads (strips of grids that no cycle changed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: " << fit_name(r.sizing.fit) << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
-     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart";
+     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart, opposite sides of a rectangle up to "
+     << largest_opposite_side_ratio(r);
   if(r.smoothing.snapped_edges > 0)
     os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)
        << r.smoothing.snap_residual << " quads";

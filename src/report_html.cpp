@@ -210,7 +210,8 @@ function check() {
   publish();
 }
 
-// The domain: its rectangles on shelves, each with its index and integer size.
+// The domain: its rectangles on shelves, each with its index and integer size; a rectangle whose
+// opposite sides differ on the surface by more than half again is outlined in red, with the ratio.
 function domain_drawing() {
   const svg = document.getElementById("domain"), rects = data.rectangles;
   if (!rects.length) return;
@@ -223,9 +224,11 @@ function domain_drawing() {
     if (x + w > total) { x = 0; y += shelf + gap; shelf = 0; }
     const c = colour(i).map((v) => Math.round(255 * v));
     // The label along the rectangle's longer side, as large as fits.
-    const label = `${i}: ${w}\u00d7${h}`, tall = h > w, long = Math.max(w, h), short = Math.min(w, h);
+    const strained = data.strain[i] > 1.5;
+    const label = `${i}: ${w}\u00d7${h}` + (strained ? ` (${data.strain[i].toFixed(1)})` : ""), tall = h > w,
+          long = Math.max(w, h), short = Math.min(w, h);
     const size = Math.min(long / (0.62 * label.length), 0.8 * short), cx = x + w / 2, cy = y + h / 2;
-    parts.push(`<rect x="${x}" y="${y}" width="${w}" height="${h}" fill="rgb(${c})" stroke="#333" stroke-width="${total / 600}"/>` +
+    parts.push(`<rect x="${x}" y="${y}" width="${w}" height="${h}" fill="rgb(${c})" stroke="${strained ? "#d00" : "#333"}" stroke-width="${total / (strained ? 250 : 600)}"/>` +
                `<text x="${cx}" y="${cy}" font-size="${size}" text-anchor="middle" dominant-baseline="central"` +
                (tall ? ` transform="rotate(-90 ${cx} ${cy})"` : "") + `>${label}</text>`);
     x += w + gap;
@@ -266,7 +269,9 @@ void write_report_html(std::ostream& os, const Report_data& d)
      << "<canvas id=\"views\"></canvas>\n<p class=\"note\">Drag to turn the three views together, scroll to zoom.</p>\n"
      << "<p id=\"status\"></p>\n<h2>Summary</h2>\n<table>\n";
   for(const auto& row : d.summary) os << "<tr><td>" << html(row.first) << "</td><td>" << html(row.second) << "</td></tr>\n";
-  os << "</table>\n<h2>Domain: " << d.rectangles.size() << " rectangles (width \u00d7 height in quads)</h2>\n"
+  os << "</table>\n<h2>Domain: " << d.rectangles.size()
+     << " rectangles (width \u00d7 height in quads; outlined in red, with the ratio: opposite sides more than 1.5 times "
+        "apart on the surface)</h2>\n"
      << "<svg id=\"domain\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n"
      << "<p class=\"note\">Drawn with three.js " << three_js_version() << " (MIT license, below), inlined.</p>\n";
   std::vector<std::vector<std::size_t>> rectangles;
@@ -281,6 +286,8 @@ void write_report_html(std::ostream& os, const Report_data& d)
   }
   os << ",\"rectangles\":";
   json_array(os, rectangles);
+  os << ",\"strain\":";
+  json_array(os, d.strain);
   os << ",\"before_count\":" << d.before.size() << ",\"patches\":" << patches << ",\"title\":" << json_string(d.title)
      << "}</script>\n";
   // three.js as CommonJS, given an `exports` object of its own.

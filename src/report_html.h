@@ -31,6 +31,7 @@ struct Report_data
   std::vector<std::vector<std::uint32_t>> after;     // the simplified graph's
   Report_mesh remesh;                               // grouped by rectangle; empty without a domain
   std::vector<std::array<std::size_t, 2>> rectangles; // width and height of each rectangle
+  std::vector<double> strain; // per rectangle, the larger of its opposite-side ratios
   std::vector<std::pair<std::string, std::string>> summary; // rows of the summary table
 };
 

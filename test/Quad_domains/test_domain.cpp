@@ -189,6 +189,16 @@ void expect_consistent_sizes(const std::string& name, QD::Quad_domain& d, const 
     }
   for(std::size_t c = 0; c < ratio.size(); ++c) EXPECT_NEAR(s.class_spreads[c], ratio[c], 1e-9 * ratio[c]);
   EXPECT_DOUBLE_EQ(s.largest_class_spread, *std::max_element(ratio.begin(), ratio.end()));
+  // Opposite sides are in one class, so their ratio is at most the class's spread.
+  const auto opposite = QD::opposite_side_ratios(d, lengths);
+  ASSERT_EQ(opposite.size(), d.number_of_rectangles());
+  for(std::size_t r = 0; r < d.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 2; ++k) {
+      const double a = lengths[4 * r + k], b = lengths[4 * r + k + 2];
+      const double expected = a > 0 && b > 0 ? (std::max)(a, b) / (std::min)(a, b) : 1.0;
+      EXPECT_NEAR(opposite[r][k], expected, 1e-12 * expected);
+      EXPECT_LE(opposite[r][k], s.class_spreads[d.side_class({r, k})] * (1 + 1e-12));
+    }
   for(double w : {w_min, w_max}) {
     QD::Quad_domain copy = d;
     const QD::Domain_sizing at = QD::size_quad_domain(copy, lengths, w, w, 1, QD::Sizing_fit::lengths);
@@ -878,6 +888,10 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(summary.find("\"remesh\": {\"vertices\": " + std::to_string(remesh.number_of_vertices())), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"unmapped_samples\": "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"largest_opposite_side_ratio\": "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"budget_doublings\": 0"), std::string::npos) << summary;
+  EXPECT_NE(domain.find("\"opposite_side_ratios\": ["), std::string::npos);
+  EXPECT_NE(domain.find("\"spread\": "), std::string::npos);
   EXPECT_NE(run_tool("simplify " + input.string() + " -o " + out.string() + " --edge-length 0").exit_code, 0);
 
   // Into the same folder, the belt of a cube (an annulus between two boundary loops without

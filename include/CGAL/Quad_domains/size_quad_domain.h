@@ -226,6 +226,24 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
 }
 
 /// \ingroup PkgQuadDomainsRef
+/// Per rectangle of `domain`, for its sides 0 and 2 and for its sides 1 and 3, the longer one's
+/// length in `side_lengths` (`side_lengths[4 * rectangle + side]`) over the shorter one's, 1 where
+/// either is 0. With `surface_side_lengths()`: how far the layout made each patch from a rectangle,
+/// whose opposite sides get one integer size (Sec. 4.6); a class's spread bounds the ratios of its
+/// rectangles.
+inline std::vector<std::array<double, 2>> opposite_side_ratios(const Quad_domain& domain, const std::vector<double>& side_lengths)
+{
+  CGAL_precondition(side_lengths.size() == 4 * domain.number_of_rectangles());
+  std::vector<std::array<double, 2>> ratios(domain.number_of_rectangles(), {{1, 1}});
+  for(std::size_t r = 0; r < ratios.size(); ++r)
+    for(unsigned k = 0; k < 2; ++k) {
+      const double a = side_lengths[4 * r + k], b = side_lengths[4 * r + k + 2];
+      if(a > 0 && b > 0) ratios[r][k] = (std::max)(a, b) / (std::min)(a, b);
+    }
+  return ratios;
+}
+
+/// \ingroup PkgQuadDomainsRef
 /// The length of each rectangle side of `domain` on the surface as `parametrization` maps it
 /// (`side_lengths[4 * rectangle + side]`): the rectangle's size along the side times the mean
 /// stretch along that direction of the triangles mapped into the rectangle alone (weighted by their area
