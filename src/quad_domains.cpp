@@ -118,6 +118,9 @@ const std::map<std::string, std::string> command_help = {
      "                        them make a folded quad (by default such samples move a little to unfold it)\n"
      "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200;\n"
      "                        doubled, up to 8 times, while the first scan finds no cycle for want of moves)\n"
+     "  --max-class-spread S  refuse a cycle after which the sides that the sizing ties into one class differ\n"
+     "                        on the surface by more than S times (or the input's largest spread, if larger);\n"
+     "                        fewer patches, squarer quads (default: inf, the paper's search; see the manual)\n"
      "  --max-moves N         budget of moves for the whole run (default: none)\n"
      "  --time-limit S        budget of seconds for the simplification (default: none)\n"
      "  --opening-scan MODE   restart (default) or resume: where the next cycle's opening scan starts\n"
@@ -487,6 +490,7 @@ struct Simplify_options
   QD::Feature_handling features = QD::Feature_handling::none;
   double crease_angle = -1; // negative: no crease map
   std::size_t moves_per_cycle = 200;
+  double max_class_spread = std::numeric_limits<double>::infinity();
   std::size_t max_moves = std::numeric_limits<std::size_t>::max();
   double time_limit = std::numeric_limits<double>::infinity();
   QD::Opening_scan opening_scan = QD::Opening_scan::restart;
@@ -515,6 +519,8 @@ Simplify_options simplify_options(const Arguments& args)
   o.crease_angle = real_option(args, "--crease-angle", o.features == QD::Feature_handling::none ? -1 : 30);
   if(o.crease_angle > 180) throw Bad_usage("--crease-angle must be between 0 and 180 degrees");
   o.moves_per_cycle = args.count("--moves-per-cycle", o.moves_per_cycle);
+  if(args.value("--max-class-spread") != "inf") o.max_class_spread = real_option(args, "--max-class-spread", o.max_class_spread);
+  if(!(o.max_class_spread >= 1)) throw Bad_usage("--max-class-spread must be at least 1 (or inf)");
   o.max_moves = args.count("--max-moves", o.max_moves);
   o.time_limit = real_option(args, "--time-limit", o.time_limit);
   const std::string scan = args.value("--opening-scan", "restart");
@@ -771,6 +777,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .feature_handling(o.features)
                       .edge_is_constrained_map(crease)
                       .moves_per_cycle(o.moves_per_cycle)
+                      .max_class_spread(o.max_class_spread)
                       .max_moves(o.max_moves)
                       .time_limit(o.time_limit)
                       .opening_scan(o.opening_scan)
@@ -812,6 +819,8 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
      << "  \"rejected_as_seen\": " << st.rejected_as_seen << ",\n"
      << "  \"cycle_budget_hits\": " << st.cycle_budget_hits << ",\n"
      << "  \"budget_doublings\": " << st.budget_doublings << ",\n"
+     << "  \"spread_rejections\": " << st.spread_rejections << ",\n"
+     << "  \"class_spread_bound\": " << (std::isfinite(st.class_spread_bound) ? std::to_string(st.class_spread_bound) : "null") << ",\n"
      << "  \"budget_exhausted\": " << (st.budget_exhausted ? "true" : "false") << ",\n"
      << "  \"exhausted_budget\": " << budget_json(st.exhausted_budget) << ",\n"
      << "  \"domain\": " << domain_summary_json(r) << ",\n"
@@ -996,7 +1005,7 @@ int dispatch(int argc, char** argv)
   if(command == "graph") return run_graph(Arguments(argc, argv, 2, {"-o"}, {}));
   if(command == "simplify")
     return run_simplify(Arguments(argc, argv, 2,
-                                  {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-moves",
+                                  {"-o", "--k", "--features", "--crease-angle", "--snap-distance", "--moves-per-cycle", "--max-class-spread", "--max-moves",
                                    "--time-limit", "--opening-scan", "--threads", "--edge-length", "--sizing", "--aspect-weight"},
                                   {"--quiet", "--report", "--no-unfold"}));
   if(command == "generate")

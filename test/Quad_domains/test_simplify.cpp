@@ -313,6 +313,45 @@ TEST(Simplify, BudgetDoublesWhileTheFirstScanFindsNothing)
   EXPECT_EQ(f.number_of_patches(), 66u);
 }
 
+// The shape guard bounds what the domain's sizing will see: the spread of every side class of
+// the simplified layout, measured again on its Quad_domain (classes from the domain's gluing,
+// lengths of the arcs on the surface), stays within max(bound, the input's spread); it refuses
+// cycles (fandisk keeps more patches than the paper's search leaves) and never changes a search
+// it does not stop.
+TEST(Simplify, ClassSpreadGuardBoundsTheSizingsClasses)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
+  auto spread_of = [&](const Graph& g) {
+    QD::Quad_domain d = QD::make_quad_domain(g);
+    return QD::size_quad_domain(d, QD::surface_side_lengths(d, g), 1, 1, 1).largest_class_spread;
+  };
+  Graph free = QD::extract_separatrix_graph(m);
+  const double input_spread = spread_of(free);
+  const auto st_free = QD::simplify_separatrix_graph(free);
+  EXPECT_EQ(st_free.spread_rejections, 0u);
+  EXPECT_FALSE(std::isfinite(st_free.class_spread_bound));
+  const double bound = 8;
+  ASSERT_GT(spread_of(free), bound) << "the paper's search must exceed the bound for this test to bite";
+
+  Graph guarded = QD::extract_separatrix_graph(m);
+  const auto st = simplify_checked(m, guarded, QD::parameters::max_class_spread(bound));
+  EXPECT_DOUBLE_EQ(st.class_spread_bound, (std::max)(bound, input_spread));
+  EXPECT_GT(st.spread_rejections, 0u);
+  EXPECT_GT(guarded.number_of_patches(), free.number_of_patches());
+  EXPECT_LT(guarded.number_of_patches(), 408u);
+  EXPECT_LE(spread_of(guarded), st.class_spread_bound * (1 + 1e-6));
+  std::cout << "fandisk: spread " << input_spread << " -> " << spread_of(free) << " (" << free.number_of_patches()
+            << " patches) unguarded, " << spread_of(guarded) << " (" << guarded.number_of_patches() << " patches, "
+            << st.spread_rejections << " cycles refused) within " << st.class_spread_bound << "\n";
+
+  Graph loose = QD::extract_separatrix_graph(m);
+  const auto st_loose = QD::simplify_separatrix_graph(loose, QD::parameters::max_class_spread(1e12));
+  EXPECT_EQ(st_loose.spread_rejections, 0u);
+  EXPECT_TRUE(loose.halfedge_chains() == free.halfedge_chains());
+}
+
 TEST(Simplify, FreezeKeepsCreaseSeparatrices)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);

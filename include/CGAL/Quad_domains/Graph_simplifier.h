@@ -6,6 +6,7 @@
 #include <CGAL/Quad_domains/internal/Corridor.h>
 #include <CGAL/Quad_domains/internal/Path_search.h>
 #include <CGAL/Quad_domains/internal/Separatrix_layout.h>
+#include <CGAL/Quad_domains/internal/Side_class_spread.h>
 #include <CGAL/Quad_domains/internal/Worker_thread.h>
 #include <CGAL/Quad_domains/internal/trace_separatrices.h>
 #include <CGAL/Quad_domains/parameters.h>
@@ -48,6 +49,10 @@ struct Simplification_statistics
   /// Times the first scan found no cycle while some search was cut by the per-cycle budget,
   /// which was then doubled for the whole run (to 8 times `moves_per_cycle` at most).
   std::size_t budget_doublings = 0;
+  std::size_t spread_rejections = 0; ///< closed cycles refused by `max_class_spread`
+  /// The bound on side-class spreads with a finite `max_class_spread`: the larger of it and the
+  /// input layout's largest spread; infinity without.
+  double class_spread_bound = std::numeric_limits<double>::infinity();
   bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
   Budget exhausted_budget = Budget::none; ///< which of them did
   /// Total energy `k * drift + extension` of the separatrices before the run, in mean edge lengths.
@@ -91,6 +96,7 @@ public:
   struct Settings
   {
     std::size_t moves_per_cycle = 200;
+    double max_class_spread = std::numeric_limits<double>::infinity();
     std::size_t max_moves = std::numeric_limits<std::size_t>::max();
     double time_limit = std::numeric_limits<double>::infinity();
     Opening_scan opening_scan = Opening_scan::restart;
@@ -118,6 +124,10 @@ public:
     stats_.energy_before = layout_.total_measure().energy(layout_.energy_model().k());
     stats_.drift_before = layout_.total_measure().drift;
     bare_loops_at_start_ = layout_.bare_loop_count();
+    if(std::isfinite(settings_.max_class_spread)) {
+      spreads_.reset(new Side_class_spread<PolygonMesh>(layout_));
+      stats_.class_spread_bound = (std::max)(settings_.max_class_spread, spreads_->largest());
+    }
     remember();
 
     std::size_t resume_at = 0;
@@ -415,6 +425,11 @@ private:
           undo(a); // the cycle would leave a boundary loop without any node: its patch no disk
           continue;
         }
+        if(a.open[0] == halfedge_descriptor() && spreads_ != nullptr && spreads_->largest() > stats_.class_spread_bound) {
+          ++stats_.spread_rejections; // the shape guard (DESIGN.md section 4b): it may only prevent a cycle
+          undo(a);
+          continue;
+        }
         if(seen_no_worse(layout_.total_energy())) {
           ++stats_.rejected_as_seen;
           undo(a);
@@ -514,6 +529,7 @@ private:
   Staircase_distances<PolygonMesh> stairs_; // shared by the two searches
   Port_enumeration ports_[2];
   std::unique_ptr<Worker_thread> worker_;
+  std::unique_ptr<Side_class_spread<PolygonMesh>> spreads_; // with a finite max_class_spread only
   Settings settings_;
   Simplification_statistics stats_;
   std::unordered_map<std::uint64_t, double> seen_;

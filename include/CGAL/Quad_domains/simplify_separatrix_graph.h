@@ -103,6 +103,17 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{200}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{max_class_spread}
+///     \cgalParamDescription{the shape guard (beyond the paper, DESIGN.md section 4b): a cycle is
+///       refused when, after it, the sides of the patches that the domain's sizing ties into one
+///       class (opposite in a patch, or shared by two; Sec. 4.6) differ on the surface by more than
+///       this ratio, or than the input graph's largest spread if that is larger. It only ever
+///       prevents cycles: fewer patches are removed, and the remesh's quads are squarer where the
+///       paper's search ties lengths far apart (`Simplification_statistics::spread_rejections`).
+///       Each closed cycle then costs a walk over the mesh. Infinity gives the paper's search exactly}
+///     \cgalParamType{double}
+///     \cgalParamDefault{infinity}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_moves}
 ///     \cgalParamDescription{a budget of moves for the whole run; when it runs out the current cycle
 ///       is undone and the last consistent graph is kept (`Simplification_statistics::budget_exhausted`)}
@@ -183,6 +194,7 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
 
   Settings settings;
   settings.moves_per_cycle = choose_parameter(get_parameter(np, internal_np::moves_per_cycle), settings.moves_per_cycle);
+  settings.max_class_spread = choose_parameter(get_parameter(np, internal_np::max_class_spread), settings.max_class_spread);
   settings.max_moves = choose_parameter(get_parameter(np, internal_np::max_moves), settings.max_moves);
   settings.time_limit = choose_parameter(get_parameter(np, internal_np::time_limit), settings.time_limit);
   settings.opening_scan = choose_parameter(get_parameter(np, internal_np::opening_scan), settings.opening_scan);
