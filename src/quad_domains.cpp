@@ -118,9 +118,10 @@ const std::map<std::string, std::string> command_help = {
      "                        them make a folded quad (by default such samples move a little to unfold it)\n"
      "  --moves-per-cycle N   moves the search of one cycle may make before giving up (default 200;\n"
      "                        doubled, up to 8 times, while the first scan finds no cycle for want of moves)\n"
-     "  --max-class-spread S  refuse a cycle after which the sides that the sizing ties into one class differ\n"
-     "                        on the surface by more than S times (or the input's largest spread, if larger);\n"
-     "                        fewer patches, squarer quads (default: inf, the paper's search; see the manual)\n"
+     "  --max-class-spread S  refuse a cycle after which the sides that the sizing ties into one class run\n"
+     "                        along numbers of input edges more than S times apart (equal on the input's\n"
+     "                        layout); fewer patches, squarer quads (default: inf, the paper's search; see\n"
+     "                        the manual)\n"
      "  --max-moves N         budget of moves for the whole run (default: none)\n"
      "  --time-limit S        budget of seconds for the simplification (default: none)\n"
      "  --opening-scan MODE   restart (default) or resume: where the next cycle's opening scan starts\n"
@@ -617,6 +618,14 @@ double largest_opposite_side_ratio(const QD::Quad_domain_result<Mesh>& r)
   return largest;
 }
 
+// How far apart the simplification made the numbers of input edges of tied sides (1 on the
+// input's own layout): what --max-class-spread bounds.
+double largest_edge_count_spread(const QD::Quad_domain_result<Mesh>& r)
+{
+  const std::vector<double> spreads = QD::class_spreads(r.domain, QD::side_edge_counts(r.domain, r.simplified_graph));
+  return spreads.empty() ? 1.0 : *std::max_element(spreads.begin(), spreads.end());
+}
+
 std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
 {
   if(!r.has_domain) return "{\"built\": false, \"why_not\": \"" + json_escape(r.domain_error) + "\"}";
@@ -625,7 +634,8 @@ std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
      << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
      << ", \"sizing\": \"" << fit_name(r.sizing.fit) << "\""
      << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread
-     << ", \"largest_opposite_side_ratio\": " << largest_opposite_side_ratio(r) << "}";
+     << ", \"largest_opposite_side_ratio\": " << largest_opposite_side_ratio(r)
+     << ", \"largest_edge_count_spread\": " << largest_edge_count_spread(r) << "}";
   return os.str();
 }
 
@@ -934,8 +944,8 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
        << " rectangles mapped by their grids of the input's quads (strips of grids that no cycle changed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: " << fit_name(r.sizing.fit) << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
-     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart, opposite sides of a rectangle up to "
-     << largest_opposite_side_ratio(r);
+     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart (in input edges " << largest_edge_count_spread(r)
+     << "), opposite sides of a rectangle up to " << largest_opposite_side_ratio(r);
   if(r.smoothing.snapped_edges > 0)
     os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)
        << r.smoothing.snap_residual << " quads";

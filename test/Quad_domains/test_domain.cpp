@@ -889,6 +889,7 @@ TEST(Remesh, ToolWritesDomainParametrizationAndRemesh)
   EXPECT_NE(summary.find("\"moved_samples\": "), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"unmapped_samples\": "), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"largest_opposite_side_ratio\": "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"largest_edge_count_spread\": "), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"budget_doublings\": 0"), std::string::npos) << summary;
   EXPECT_NE(domain.find("\"opposite_side_ratios\": ["), std::string::npos);
   EXPECT_NE(domain.find("\"spread\": "), std::string::npos);

@@ -313,22 +313,24 @@ TEST(Simplify, BudgetDoublesWhileTheFirstScanFindsNothing)
   EXPECT_EQ(f.number_of_patches(), 66u);
 }
 
-// The shape guard bounds what the domain's sizing will see: the spread of every side class of
-// the simplified layout, measured again on its Quad_domain (classes from the domain's gluing,
-// lengths of the arcs on the surface), stays within max(bound, the input's spread); it refuses
-// cycles (fandisk keeps more patches than the paper's search leaves) and never changes a search
-// it does not stop.
+// The shape guard bounds what the domain's sizing will see: the spread in input edges of every
+// side class of the simplified layout, counted again on its Quad_domain (classes from the
+// domain's gluing, the edges of the arcs), stays within the bound (the input's own layout: 1);
+// it refuses cycles (fandisk keeps more patches than the paper's search leaves) and never
+// changes a search it does not stop.
 TEST(Simplify, ClassSpreadGuardBoundsTheSizingsClasses)
 {
   QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
   Mesh m;
   ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
   auto spread_of = [&](const Graph& g) {
-    QD::Quad_domain d = QD::make_quad_domain(g);
-    return QD::size_quad_domain(d, QD::surface_side_lengths(d, g), 1, 1, 1).largest_class_spread;
+    const QD::Quad_domain d = QD::make_quad_domain(g);
+    const std::vector<double> spreads = QD::class_spreads(d, QD::side_edge_counts(d, g));
+    return *std::max_element(spreads.begin(), spreads.end());
   };
   Graph free = QD::extract_separatrix_graph(m);
   const double input_spread = spread_of(free);
+  EXPECT_EQ(input_spread, 1.0) << "the input's grid ties sides of equal numbers of edges";
   const auto st_free = QD::simplify_separatrix_graph(free);
   EXPECT_EQ(st_free.spread_rejections, 0u);
   EXPECT_FALSE(std::isfinite(st_free.class_spread_bound));

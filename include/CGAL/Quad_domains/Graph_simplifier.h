@@ -50,8 +50,9 @@ struct Simplification_statistics
   /// which was then doubled for the whole run (to 8 times `moves_per_cycle` at most).
   std::size_t budget_doublings = 0;
   std::size_t spread_rejections = 0; ///< closed cycles refused by `max_class_spread`
-  /// The bound on side-class spreads with a finite `max_class_spread`: the larger of it and the
-  /// input layout's largest spread; infinity without.
+  /// The bound on side-class spreads in input edges (`side_edge_counts()`) with a finite
+  /// `max_class_spread`: the larger of it and the input layout's largest spread (1 on a mesh's
+  /// own grid); infinity without.
   double class_spread_bound = std::numeric_limits<double>::infinity();
   bool budget_exhausted = false;  ///< `max_moves` or `time_limit` ended the run
   Budget exhausted_budget = Budget::none; ///< which of them did

@@ -106,11 +106,13 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 ///   \cgalParamNBegin{max_class_spread}
 ///     \cgalParamDescription{the shape guard (beyond the paper, DESIGN.md section 4b): a cycle is
 ///       refused when, after it, the sides of the patches that the domain's sizing ties into one
-///       class (opposite in a patch, or shared by two; Sec. 4.6) differ on the surface by more than
-///       this ratio, or than the input graph's largest spread if that is larger. It only ever
+///       class (opposite in a patch, or shared by two; Sec. 4.6) run along numbers of input edges
+///       more than this ratio apart (`side_edge_counts()`; on the input's own layout they are
+///       equal), or than the input graph's largest such spread if that is larger. It only ever
 ///       prevents cycles: fewer patches are removed, and the remesh's quads are squarer where the
-///       paper's search ties lengths far apart (`Simplification_statistics::spread_rejections`).
-///       Each closed cycle then costs a walk over the mesh. Infinity gives the paper's search exactly}
+///       paper's search ties a side of many edges to one of few
+///       (`Simplification_statistics::spread_rejections`). Each closed cycle then costs a walk over
+///       the mesh. Infinity gives the paper's search exactly}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{infinity}
 ///   \cgalParamNEnd

@@ -134,6 +134,27 @@ inline std::vector<double> shape_fitted_class_lengths(const Quad_domain& domain,
 } // namespace internal
 
 /// \ingroup PkgQuadDomainsRef
+/// Per side class of `domain`, its longest side's length in `side_lengths`
+/// (`side_lengths[4 * rectangle + side]`) over its shortest's, sides of length 0 left out (1 for
+/// a class without a measured side): how far apart the layout ties lengths that one integer size
+/// must serve.
+inline std::vector<double> class_spreads(const Quad_domain& domain, const std::vector<double>& side_lengths)
+{
+  CGAL_precondition(side_lengths.size() == 4 * domain.number_of_rectangles());
+  const std::size_t n = domain.number_of_side_classes();
+  std::vector<double> shortest(n, std::numeric_limits<double>::infinity()), longest(n, 0), spreads(n, 1);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) {
+      const std::size_t c = domain.side_class({r, k});
+      const double length = side_lengths[4 * r + k];
+      if(length > 0) shortest[c] = (std::min)(shortest[c], length);
+      longest[c] = (std::max)(longest[c], length);
+    }
+  for(std::size_t c = 0; c < n; ++c) spreads[c] = longest[c] > 0 ? longest[c] / shortest[c] : 1.0;
+  return spreads;
+}
+
+/// \ingroup PkgQuadDomainsRef
 /// Sizes of the side classes of `domain` from a measured length per rectangle side
 /// (`side_lengths[4 * rectangle + side]`): each class gets a length fitted as `fit` says (the
 /// mean of its sides with `Sizing_fit::lengths`); the sizes are round(w * length), at least 1,
@@ -149,22 +170,16 @@ inline Domain_sizing size_quad_domain(Quad_domain& domain, const std::vector<dou
   Domain_sizing s;
   s.fit = fit;
   s.class_lengths.assign(n, 0);
-  std::vector<double> members(n, 0), shortest(n, std::numeric_limits<double>::infinity()), longest(n, 0);
+  std::vector<double> members(n, 0);
   for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
     for(unsigned k = 0; k < 4; ++k) {
       const std::size_t c = domain.side_class({r, k});
-      const double length = side_lengths[4 * r + k];
-      s.class_lengths[c] += length;
+      s.class_lengths[c] += side_lengths[4 * r + k];
       members[c] += 1;
-      if(length > 0) shortest[c] = (std::min)(shortest[c], length);
-      longest[c] = (std::max)(longest[c], length);
     }
-  s.class_spreads.assign(n, 1);
-  for(std::size_t c = 0; c < n; ++c) {
-    s.class_lengths[c] /= members[c];
-    s.class_spreads[c] = longest[c] > 0 ? longest[c] / shortest[c] : 1.0;
-    s.largest_class_spread = (std::max)(s.largest_class_spread, s.class_spreads[c]);
-  }
+  for(std::size_t c = 0; c < n; ++c) s.class_lengths[c] /= members[c];
+  s.class_spreads = class_spreads(domain, side_lengths);
+  for(double spread : s.class_spreads) s.largest_class_spread = (std::max)(s.largest_class_spread, spread);
   if(fit == Sizing_fit::shapes)
     s.class_lengths = internal::shape_fitted_class_lengths(domain, side_lengths, s.class_lengths, shape_fit_size_weight);
 
@@ -223,6 +238,21 @@ std::vector<double> surface_side_lengths(const Quad_domain& domain, const Separa
         lengths[4 * r + k] +=
             std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, mesh)), get(vpm, target(h, mesh)))));
   return lengths;
+}
+
+/// \ingroup PkgQuadDomainsRef
+/// The number of edges of the input mesh along each side of each rectangle of `domain` (built
+/// from `graph`), `counts[4 * rectangle + side]`, as side lengths for `size_quad_domain()`:
+/// the spread of a side class in edges is 1 on the input's own layout (its grid ties sides of
+/// equal numbers of edges) and, after simplification, the strain the simplification made (what
+/// the shape guard `max_class_spread` of `simplify_separatrix_graph()` bounds).
+template <class PolygonMesh>
+std::vector<double> side_edge_counts(const Quad_domain& domain, const Separatrix_graph<PolygonMesh>& graph)
+{
+  std::vector<double> counts(4 * domain.number_of_rectangles(), 0);
+  for(std::size_t r = 0; r < domain.number_of_rectangles(); ++r)
+    for(unsigned k = 0; k < 4; ++k) counts[4 * r + k] = double(graph.arc(domain.rectangle(r).darts[k] / 2).halfedges.size());
+  return counts;
 }
 
 /// \ingroup PkgQuadDomainsRef

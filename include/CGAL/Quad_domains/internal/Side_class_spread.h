@@ -1,8 +1,11 @@
 // The side classes of the patches while the graph is simplified, before any domain exists: the
 // sides of the patches (runs of separatrix or boundary edges between two corners) tied by being
 // opposite in a patch or shared by two, as the domain's sizing ties them (Sec. 4.6), and how far
-// apart the lengths of a class are on the surface. What the simplifier's shape guard bounds
-// (DESIGN.md section 4b).
+// apart the numbers of input edges of a class's sides are. What the simplifier's shape guard
+// bounds (DESIGN.md section 4b). Counted in edges, not measured on the surface: the input layout
+// is the mesh's own grid, whose tied sides have equal numbers of edges (spread 1), so the spread
+// is the strain the simplification made, apart from how unevenly the input's quads are sized (a
+// mesh with a few near-degenerate edges has a spread of lengths in the thousands).
 #ifndef CGAL_QUAD_DOMAINS_INTERNAL_SIDE_CLASS_SPREAD_H
 #define CGAL_QUAD_DOMAINS_INTERNAL_SIDE_CLASS_SPREAD_H
 
@@ -10,7 +13,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -35,12 +37,13 @@ public:
     for(face_descriptor f : faces(layout.mesh())) by_index_[index(f)] = f;
   }
 
-  /// The largest spread of a side class of the current layout, its longest side over its
-  /// shortest (1 without classes). A patch that is no disk with four corners ties nothing.
+  /// The largest spread of a side class of the current layout, the edges of its longest side
+  /// over those of its shortest (1 without classes). A patch that is no disk with four corners
+  /// ties nothing.
   double largest()
   {
     ++stamp_;
-    lengths_.clear();
+    edges_.clear();
     parent_.clear();
     sided_.clear();
     for(face_descriptor f : faces(layout_.mesh()))
@@ -49,15 +52,15 @@ public:
       const halfedge_descriptor o = opposite(h, layout_.mesh());
       if(side_stamp_[hindex(o)] == stamp_) unite(side_of_[hindex(h)], side_of_[hindex(o)]);
     }
-    shortest_.assign(lengths_.size(), std::numeric_limits<double>::infinity());
-    longest_.assign(lengths_.size(), 0);
-    for(std::size_t s = 0; s < lengths_.size(); ++s) {
+    shortest_.assign(edges_.size(), std::numeric_limits<double>::infinity());
+    longest_.assign(edges_.size(), 0);
+    for(std::size_t s = 0; s < edges_.size(); ++s) {
       const std::size_t c = find(s);
-      shortest_[c] = (std::min)(shortest_[c], lengths_[s]);
-      longest_[c] = (std::max)(longest_[c], lengths_[s]);
+      shortest_[c] = (std::min)(shortest_[c], edges_[s]);
+      longest_[c] = (std::max)(longest_[c], edges_[s]);
     }
     double spread = 1;
-    for(std::size_t c = 0; c < lengths_.size(); ++c)
+    for(std::size_t c = 0; c < edges_.size(); ++c)
       if(longest_[c] > 0) spread = (std::max)(spread, longest_[c] / shortest_[c]);
     return spread;
   }
@@ -130,17 +133,14 @@ private:
   // The side of the border halfedges run_[first, last).
   std::size_t make_side(std::size_t first, std::size_t last)
   {
-    const std::size_t s = lengths_.size();
-    double length = 0;
+    const std::size_t s = edges_.size();
     for(std::size_t i = first; i < last; ++i) {
       const halfedge_descriptor h = run_[i];
-      const Separatrix_measure& m = layout_.energy_model().along(h);
-      length += std::hypot(m.extension, m.drift);
       side_of_[hindex(h)] = std::uint32_t(s);
       side_stamp_[hindex(h)] = stamp_;
       sided_.push_back(h);
     }
-    lengths_.push_back(length);
+    edges_.push_back(double(last - first));
     parent_.push_back(s);
     return s;
   }
@@ -160,7 +160,7 @@ private:
   std::vector<face_descriptor> by_index_;
   std::vector<std::size_t> patch_;
   std::vector<halfedge_descriptor> walls_, run_, sided_;
-  std::vector<double> lengths_;     // per side
+  std::vector<double> edges_;     // per side, its number of edges
   std::vector<std::size_t> parent_; // union-find of the sides into classes
   std::vector<double> shortest_, longest_;
 };
