@@ -606,27 +606,29 @@ std::string budget_json(QD::Budget b)
   }
 }
 
-// Per rectangle, how far apart its opposite sides are on the surface (where the layout is strained).
-std::vector<std::array<double, 2>> opposite_side_ratios(const QD::Quad_domain_result<Mesh>& r)
+// Where the layout is strained, computed once per run: per rectangle how far apart its opposite
+// sides are on the surface, the largest of those ratios, and how far apart the numbers of input
+// edges of tied sides are (1 on the input's own layout: what --max-class-spread bounds).
+struct Layout_strain
 {
-  return QD::opposite_side_ratios(r.domain, QD::surface_side_lengths(r.domain, r.simplified_graph));
-}
-double largest_opposite_side_ratio(const QD::Quad_domain_result<Mesh>& r)
+  std::vector<std::array<double, 2>> opposite_side_ratios;
+  double largest_opposite_side_ratio = 1;
+  double largest_edge_count_spread = 1;
+};
+
+Layout_strain layout_strain(const QD::Quad_domain_result<Mesh>& r)
 {
-  double largest = 1;
-  for(const auto& pair : opposite_side_ratios(r)) largest = (std::max)({largest, pair[0], pair[1]});
-  return largest;
+  Layout_strain s;
+  if(!r.has_domain) return s;
+  s.opposite_side_ratios = QD::opposite_side_ratios(r.domain, QD::surface_side_lengths(r.domain, r.simplified_graph));
+  for(const auto& pair : s.opposite_side_ratios)
+    s.largest_opposite_side_ratio = (std::max)({s.largest_opposite_side_ratio, pair[0], pair[1]});
+  for(double spread : QD::class_spreads(r.domain, QD::side_edge_counts(r.domain, r.simplified_graph)))
+    s.largest_edge_count_spread = (std::max)(s.largest_edge_count_spread, spread);
+  return s;
 }
 
-// How far apart the simplification made the numbers of input edges of tied sides (1 on the
-// input's own layout): what --max-class-spread bounds.
-double largest_edge_count_spread(const QD::Quad_domain_result<Mesh>& r)
-{
-  const std::vector<double> spreads = QD::class_spreads(r.domain, QD::side_edge_counts(r.domain, r.simplified_graph));
-  return spreads.empty() ? 1.0 : *std::max_element(spreads.begin(), spreads.end());
-}
-
-std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
+std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r, const Layout_strain& strain)
 {
   if(!r.has_domain) return "{\"built\": false, \"why_not\": \"" + json_escape(r.domain_error) + "\"}";
   std::ostringstream os;
@@ -634,8 +636,8 @@ std::string domain_summary_json(const QD::Quad_domain_result<Mesh>& r)
      << ", \"side_classes\": " << r.domain.number_of_side_classes() << ", \"scale\": " << r.sizing.scale
      << ", \"sizing\": \"" << fit_name(r.sizing.fit) << "\""
      << ", \"rounding_error\": " << r.sizing.rounding_error << ", \"largest_class_spread\": " << r.sizing.largest_class_spread
-     << ", \"largest_opposite_side_ratio\": " << largest_opposite_side_ratio(r)
-     << ", \"largest_edge_count_spread\": " << largest_edge_count_spread(r) << "}";
+     << ", \"largest_opposite_side_ratio\": " << strain.largest_opposite_side_ratio
+     << ", \"largest_edge_count_spread\": " << strain.largest_edge_count_spread << "}";
   return os.str();
 }
 
@@ -657,10 +659,10 @@ std::string remesh_json(const QD::Quad_domain_result<Mesh>& r)
 // The rectangles with their integer sizes, corner nodes and the gluing of their sides: side k
 // of rectangle r is glued to side "side" of rectangle "rectangle", turned by "quarter_turns"
 // (null: on the mesh's boundary).
-std::string domain_json(const QD::Quad_domain_result<Mesh>& r)
+std::string domain_json(const QD::Quad_domain_result<Mesh>& r, const Layout_strain& strain)
 {
   const QD::Quad_domain& d = r.domain;
-  const auto ratios = opposite_side_ratios(r);
+  const auto& ratios = strain.opposite_side_ratios;
   std::ostringstream os;
   os << "{\n  \"sides\": \"0: (0,0)-(w,0), 1: (w,0)-(w,h), 2: (w,h)-(0,h), 3: (0,h)-(0,0)\",\n  \"rectangles\": [\n";
   for(std::size_t i = 0; i < d.number_of_rectangles(); ++i) {
@@ -704,8 +706,8 @@ std::string parametrization_csv(const Mesh& mesh, const QD::Quad_domain_result<M
 #ifdef QUAD_DOMAINS_WITH_REPORT
 // The report's data: the input with its separatrices before and after, the remesh, the domain
 // and the summary numbers.
-std::string report_html(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r, const std::string& title,
-                        const std::vector<std::pair<std::string, std::string>>& summary)
+std::string report_html(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r, const Layout_strain& strain,
+                        const std::string& title, const std::vector<std::pair<std::string, std::string>>& summary)
 {
   namespace T = quad_domains_tool;
   auto flatten = [](const Mesh& m, T::Report_mesh& out, auto group) {
@@ -740,7 +742,7 @@ std::string report_html(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r,
     const auto rect = r.remesh.property_map<Mesh::Face_index, std::size_t>("f:rectangle").first;
     flatten(r.remesh, d.remesh, [&](Mesh::Face_index f) { return rect[f]; });
     for(std::size_t i = 0; i < r.domain.number_of_rectangles(); ++i) d.rectangles.push_back(r.domain.rectangle(i).size);
-    for(const auto& pair : opposite_side_ratios(r)) d.strain.push_back((std::max)(pair[0], pair[1]));
+    for(const auto& pair : strain.opposite_side_ratios) d.strain.push_back((std::max)(pair[0], pair[1]));
   }
   std::ostringstream os;
   T::write_report_html(os, d);
@@ -751,8 +753,14 @@ std::string report_html(const Mesh& mesh, const QD::Quad_domain_result<Mesh>& r,
 // Runs extraction and simplification on `mesh` and writes the outputs of `simplify` into `dir`
 // (only once everything is computed, so a failure leaves nothing half-written).
 // The graphs of the result refer to `mesh`, which gets an "e:crease" property.
-QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_options& o, const fs::path& dir,
-                                               double read_seconds, const std::string& title)
+struct Written_run
+{
+  QD::Quad_domain_result<Mesh> result;
+  Layout_strain strain;
+};
+
+Written_run simplify_and_write(Mesh& mesh, const Simplify_options& o, const fs::path& dir, double read_seconds,
+                               const std::string& title)
 {
   const auto t0 = std::chrono::steady_clock::now();
   auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
@@ -800,6 +808,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
                       .progress(std::function<void(const QD::Cycle_report&)>(progress))
                       .smoothing_progress(std::function<void(const QD::Smoothing_progress&)>(smoothing_progress));
   QD::Quad_domain_result<Mesh> r = CGAL::simplify_quad_domain(mesh, np);
+  const Layout_strain strain = layout_strain(r);
   const double total = seconds_since(t0) + read_seconds;
 
   std::size_t frozen = 0;
@@ -833,7 +842,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
      << "  \"class_spread_bound\": " << (std::isfinite(st.class_spread_bound) ? std::to_string(st.class_spread_bound) : "null") << ",\n"
      << "  \"budget_exhausted\": " << (st.budget_exhausted ? "true" : "false") << ",\n"
      << "  \"exhausted_budget\": " << budget_json(st.exhausted_budget) << ",\n"
-     << "  \"domain\": " << domain_summary_json(r) << ",\n"
+     << "  \"domain\": " << domain_summary_json(r, strain) << ",\n"
      << "  \"remesh\": " << remesh_json(r) << ",\n"
      << "  \"seconds\": {\"read\": " << read_seconds << ", \"extraction\": " << r.extraction_seconds
      << ", \"simplification\": " << r.simplification_seconds << ", \"domain\": " << r.domain_seconds
@@ -845,7 +854,7 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
   write_graph_obj(dir / "separatrices_after.obj", r.simplified_graph);
   write_patches_ply(dir / "patches.ply", mesh, r.simplified_graph);
   if(r.has_domain) {
-    write_text(dir / "domain.json", domain_json(r));
+    write_text(dir / "domain.json", domain_json(r, strain));
     write_text(dir / "parametrization.csv", parametrization_csv(mesh, r));
     write_mesh(dir / "remesh.obj", r.remesh);
   } else {
@@ -885,11 +894,11 @@ QD::Quad_domain_result<Mesh> simplify_and_write(Mesh& mesh, const Simplify_optio
     rows.push_back({"seconds", "extraction " + num(r.extraction_seconds, 2) + ", simplification " + num(r.simplification_seconds, 2) +
                                    ", domain " + num(r.domain_seconds, 2) + ", parametrization " + num(r.parametrization_seconds, 2) +
                                    ", remesh " + num(r.remesh_seconds, 2)});
-    write_text(dir / "report.html", report_html(mesh, r, title, rows));
+    write_text(dir / "report.html", report_html(mesh, r, strain, title, rows));
   }
 #endif
   write_text(dir / "summary.json", js.str());
-  return r;
+  return {std::move(r), strain};
 }
 
 std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
@@ -917,7 +926,7 @@ std::string before_after_table(const QD::Quad_domain_result<Mesh>& r)
   return os.str();
 }
 
-std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
+std::string remesh_table(const QD::Quad_domain_result<Mesh>& r, const Layout_strain& strain)
 {
   std::ostringstream os;
   if(!r.has_domain) {
@@ -944,8 +953,8 @@ std::string remesh_table(const QD::Quad_domain_result<Mesh>& r)
        << " rectangles mapped by their grids of the input's quads (strips of grids that no cycle changed)\n";
   // Sides of one class get one size: lengths far apart there mean a stretched map (Sec. 4.6).
   os << "  sizing: " << fit_name(r.sizing.fit) << ", w = " << std::setprecision(4) << r.sizing.scale << ", side lengths within a class up to "
-     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart (in input edges " << largest_edge_count_spread(r)
-     << "), opposite sides of a rectangle up to " << largest_opposite_side_ratio(r);
+     << std::setprecision(1) << r.sizing.largest_class_spread << " times apart (in input edges " << strain.largest_edge_count_spread
+     << "), opposite sides of a rectangle up to " << strain.largest_opposite_side_ratio;
   if(r.smoothing.snapped_edges > 0)
     os << "; " << r.smoothing.snapped_edges << " crease edges snapped, to within " << std::setprecision(2)
        << r.smoothing.snap_residual << " quads";
@@ -969,8 +978,9 @@ int run_simplify(const Arguments& args)
   const Simplify_options o = simplify_options(args);
   const auto t0 = std::chrono::steady_clock::now();
   Mesh mesh = read_input(input);
-  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, seconds_since(t0), fs::path(input).filename().string());
-  std::cout << input << ":\n" << before_after_table(r) << remesh_table(r) << seconds_line(r) << "wrote " << dir.string() << "/{summary.json, "
+  const Written_run run = simplify_and_write(mesh, o, dir, seconds_since(t0), fs::path(input).filename().string());
+  const QD::Quad_domain_result<Mesh>& r = run.result;
+  std::cout << input << ":\n" << before_after_table(r) << remesh_table(r, run.strain) << seconds_line(r) << "wrote " << dir.string() << "/{summary.json, "
             << "separatrices_before.obj, separatrices_after.obj, patches.ply"
             << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << (o.report ? ", report.html" : "") << "}\n";
   return 0;
@@ -986,11 +996,12 @@ int run_demo(const Arguments& args)
 #ifdef QUAD_DOMAINS_WITH_REPORT
   o.report = true;
 #endif
-  const QD::Quad_domain_result<Mesh> r = simplify_and_write(mesh, o, dir, 0, "Twisted cube 8/1 (the demo)");
+  const Written_run run = simplify_and_write(mesh, o, dir, 0, "Twisted cube 8/1 (the demo)");
+  const QD::Quad_domain_result<Mesh>& r = run.result;
   write_mesh(dir / "twisted_cube.off", mesh);
   std::cout << "Twisted cube, N = 8, K = 1 (the upper half turned by one grid step, as in the paper's Fig. 4),\n"
             << "8 singularities of valence 3; its separatrix graph simplified (k = 5):\n"
-            << before_after_table(r) << remesh_table(r) << seconds_line(r) << "wrote " << dir.string()
+            << before_after_table(r) << remesh_table(r, run.strain) << seconds_line(r) << "wrote " << dir.string()
             << "/{twisted_cube.off, summary.json, separatrices_before.obj, separatrices_after.obj, patches.ply"
             << (r.has_domain ? ", domain.json, parametrization.csv, remesh.obj" : "") << (o.report ? ", report.html" : "") << "}\n";
   return 0;
