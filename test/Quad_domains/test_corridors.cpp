@@ -1,5 +1,6 @@
 // The fast enumeration of moves (corridors walked over the rotation system, Sec. 3.5) against
-// the plain mesh-level reference: on every shared mesh, from every open port met at the root
+// the plain mesh-level reference: on every mesh of ../shared/data/quad and on those of
+// ../shared/data/wild below 10,000 faces, from every open port met at the root
 // of a cycle and one and two moves deep, the same closing moves and continuations to the
 // singular nodes on the walls, with the same energies; no move the reference does not find.
 #include "graph_checks.h"
@@ -13,6 +14,7 @@
 #include <CGAL/Quad_domains/read_quad_mesh.h>
 
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <queue>
 #include <tuple>
@@ -173,6 +175,20 @@ TEST(Corridors, SameMovesAsTheMeshSearchOnSharedMeshes)
     Mesh m;
     ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
     if(QD::extract_separatrix_graph(m).number_of_separatrices() == 0) continue;
+    expect_same_moves(file.filename().string(), m);
+  }
+}
+
+// The corpus users bring (../shared/data/wild) below 10,000 faces: artist models whose walls
+// are short, and QuadriFlow meshes whose separatrices cross almost everywhere.
+TEST(Corridors, SameMovesAsTheMeshSearchOnWildMeshes)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const auto& file : sorted_files((std::filesystem::path(dir) / ".." / "wild").string())) {
+    if(file.extension() != ".obj" && file.extension() != ".off" && file.extension() != ".ply") continue;
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
+    if(m.number_of_faces() >= 10000 || QD::extract_separatrix_graph(m).number_of_separatrices() == 0) continue;
     expect_same_moves(file.filename().string(), m);
   }
 }
