@@ -165,9 +165,16 @@ std::vector<char> nodes_from_chains(const Mesh& mesh, const std::vector<std::vec
 std::vector<Patch_shape> shapes_from_chains(const Mesh& mesh, const Graph& g, const std::vector<std::size_t>& label,
                                             std::size_t count)
 {
-  std::vector<char> on_sep(mesh.number_of_edges(), 0);
+  std::vector<int> uses(mesh.number_of_edges(), 0);
   for(const auto& s : g.separatrices())
-    for(auto h : s.halfedges) on_sep[mesh.edge(h)] = 1;
+    for(auto h : s.halfedges) ++uses[mesh.edge(h)];
+  std::vector<char> on_sep(mesh.number_of_edges(), 0), slant_end(mesh.number_of_vertices(), 0);
+  for(auto e : mesh.edges()) {
+    on_sep[e] = uses[e] > 0;
+    // An edge of two separatrices (R1', checked by check_rules()): at its ends the patches
+    // turn a corner (a wedge of one face) or go on straight (two faces).
+    if(uses[e] == 2) slant_end[mesh.vertex(e, 0)] = slant_end[mesh.vertex(e, 1)] = 1;
+  }
   const std::vector<char> node = nodes_from_chains(mesh, g.halfedge_chains());
   auto cut = [&](halfedge_descriptor h) { return on_sep[mesh.edge(h)] || mesh.is_border(mesh.edge(h)); };
   std::vector<Patch_shape> shape(count);
@@ -200,6 +207,7 @@ std::vector<Patch_shape> shapes_from_chains(const Mesh& mesh, const Graph& g, co
       } while(!mesh.is_border(c) && !cut(c));
       auto& s = shape[label[mesh.face(h)]];
       ++s.chi;
+      if(slant_end[v] && n == 2) continue;
       if(node[v]) (n == 1 ? s.node_corners : s.node_other) += 1;
       else if(n == 1) ++s.convex;
       else if(n == 3) ++s.concave;
@@ -210,13 +218,35 @@ std::vector<Patch_shape> shapes_from_chains(const Mesh& mesh, const Graph& g, co
   return shape;
 }
 
-// R1-R4 of DESIGN.md section 2 on the chains alone; returns the number of violations found
-// (each also reported as a test failure).
-std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge_descriptor>>& chains)
+// How many separatrices use each edge.
+std::vector<int> edge_uses(const Mesh& mesh, const Graph& g)
+{
+  std::vector<int> uses(mesh.number_of_edges(), 0);
+  for(const auto& s : g.separatrices())
+    for(auto h : s.halfedges) ++uses[mesh.edge(h)];
+  return uses;
+}
+
+// A halfedge along dart `d` with the patches on its two sides: the first whose edge only one
+// separatrix uses (a slanted crossing's edge borders other patches than the arcs along it).
+halfedge_descriptor side_halfedge(const Mesh& mesh, const Graph& g, const std::vector<int>& uses, std::size_t d)
+{
+  const auto& c = g.arc(Graph::arc_of_dart(d)).halfedges;
+  for(std::size_t k = 0; k < c.size(); ++k) {
+    const auto h = Graph::is_forward_dart(d) ? c[k] : mesh.opposite(c[c.size() - 1 - k]);
+    if(uses[mesh.edge(h)] == 1) return h;
+  }
+  ADD_FAILURE() << "dart " << d << " runs along shared edges only";
+  return g.dart_halfedge(d);
+}
+
+// R1-R4 and R1' of DESIGN.md section 2 on the chains alone; returns the number of violations
+// found (each also reported as a test failure, if `report`).
+std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge_descriptor>>& chains, bool report = true)
 {
   std::size_t bad = 0;
-  auto fail = [&bad](const std::string& what) {
-    ADD_FAILURE() << what;
+  auto fail = [&bad, report](const std::string& what) {
+    if(report) ADD_FAILURE() << what;
     ++bad;
   };
   auto irregular = [&mesh](vertex_descriptor v) {
@@ -232,6 +262,8 @@ std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge
   for(auto v : mesh.vertices()) plain = plain && !irregular(v);
   std::set<vertex_descriptor> anchors;
   std::vector<int> edge_use(mesh.number_of_edges(), 0);
+  // Per edge, the separatrix whose transverse step it is (the first turn of each pair turns onto it).
+  std::vector<long> transverse_of(mesh.number_of_edges(), -1);
   std::vector<std::vector<std::pair<std::size_t, bool>>> passages(mesh.number_of_vertices());
   for(std::size_t s = 0; s < chains.size(); ++s) {
     const auto& c = chains[s];
@@ -263,6 +295,7 @@ std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge
       if(!transverse) {
         if(side != 0 && turn != side) fail(name + ": drift changes side (R4)");
         side = turn;
+        transverse_of[mesh.edge(c[i])] = long(s);
       } else if(turn != -side) {
         fail(name + ": the step after a transverse one does not turn back (R4)");
       }
@@ -271,12 +304,28 @@ std::size_t check_rules(const Mesh& mesh, const std::vector<std::vector<halfedge
     if(transverse) fail(name + " ends with a transverse step (R4)");
   }
   if(anchors.size() > 1) fail("separatrices end at " + std::to_string(anchors.size()) + " anchors");
-  for(auto e : mesh.edges())
-    if(edge_use[e] > 1) fail("edge " + std::to_string(std::size_t(e)) + " is used twice (R1)");
+  // R1': an edge used twice is the transverse step of one separatrix and a straight step of the
+  // other, whose passages are the only ones at both of its ends: one straight, one turning.
+  std::vector<char> slant_end(mesh.number_of_vertices(), 0);
+  for(auto e : mesh.edges()) {
+    if(edge_use[e] < 2) continue;
+    const std::string edge_name = "edge " + std::to_string(std::size_t(e));
+    if(edge_use[e] > 2 || transverse_of[e] < 0) {
+      fail(edge_name + " is used twice (R1) and is no slanted crossing (R1')");
+      continue;
+    }
+    for(auto v : {mesh.vertex(e, 0), mesh.vertex(e, 1)}) {
+      const auto& p = passages[v];
+      const bool one_each = p.size() == 2 && p[0].first != p[1].first && p[0].second != p[1].second &&
+                            long(p[p[0].second ? 1 : 0].first) == transverse_of[e];
+      if(!one_each) fail(edge_name + ": an end of a slanted crossing has other passages than one straight and its turn (R1')");
+      slant_end[v] = 1;
+    }
+  }
   for(auto v : mesh.vertices()) {
     const auto& p = passages[v];
     if(p.size() > 2) fail("vertex " + std::to_string(std::size_t(v)) + " has more than two passages (R3)");
-    if(p.size() == 2 && (!p[0].second || !p[1].second))
+    if(p.size() == 2 && (!p[0].second || !p[1].second) && !slant_end[v])
       fail("vertex " + std::to_string(std::size_t(v)) + " is shared by a turning passage (R3)");
   }
   return bad;
@@ -317,8 +366,21 @@ std::size_t check_graph(const Mesh& mesh, const Graph& g, bool traced = true)
     EXPECT_EQ(rot.size(), degree(Graph::node_descriptor(n), g.graph()));
     for(std::size_t i = 0; i < rot.size(); ++i) {
       EXPECT_EQ(g.dart_origin(rot[i]), n);
-      const auto prev = g.dart_halfedge(rot[(i + rot.size() - 1) % rot.size()]);
+      const std::size_t before = rot[(i + rot.size() - 1) % rot.size()];
+      const auto prev = g.dart_halfedge(before);
       auto h = g.dart_halfedge(rot[i]);
+      if(h == prev && rot.size() > 1) {
+        // Two darts along a slanted crossing's edge: counter-clockwise, the straight one first
+        // when the other turns left at the edge's far end.
+        const auto second = [&](std::size_t d) {
+          const auto& c = g.arc(Graph::arc_of_dart(d)).halfedges;
+          return Graph::is_forward_dart(d) ? c[1] : mesh.opposite(c[c.size() - 2]);
+        };
+        const auto straight = mesh.next(mesh.opposite(mesh.next(h)));
+        const auto turning = second(rot[i]) == straight ? second(before) : second(rot[i]);
+        EXPECT_EQ(second(rot[i]) == straight ? 1 : 0, turning == mesh.next(h) ? 0 : 1) << "node " << n;
+        continue;
+      }
       do {
         h = mesh.next(mesh.opposite(h));
       } while(g.dart_of_halfedge(h) == Graph::none);
@@ -349,9 +411,14 @@ std::size_t check_graph(const Mesh& mesh, const Graph& g, bool traced = true)
 
   // Faces of the graph (our dart traversal) against the patches on the mesh: each dart loop
   // runs along arcs whose left side lies in the patch of that loop.
+  const std::vector<int> uses = edge_uses(mesh, g);
   for(std::size_t p = 0; p < g.number_of_patches(); ++p)
     for(const auto& loop : g.patch(p).boundary)
-      for(std::size_t d : loop) EXPECT_EQ(g.patch_of_face(mesh.face(g.dart_halfedge(d))), p);
+      for(std::size_t d : loop) EXPECT_EQ(g.patch_of_face(mesh.face(side_halfedge(mesh, g, uses, d))), p);
+  for(std::size_t d = 0; d < g.number_of_darts(); ++d) {
+    const auto h = side_halfedge(mesh, g, uses, d);
+    EXPECT_EQ(g.dart_left_patch(d), mesh.is_border(h) ? Graph::none : g.patch_of_face(mesh.face(h))) << "dart " << d;
+  }
   return rectangles;
 }
 
@@ -384,8 +451,9 @@ void check_face_traversal(const Mesh& mesh, const Graph& g)
     for(auto c : CGAL::halfedges_around_face(h, mesh)) border_loop[c] = id;
   }
   std::map<std::size_t, std::vector<std::size_t>> patch_arcs;
+  const std::vector<int> uses = edge_uses(mesh, g);
   for(std::size_t a = 0; a < g.number_of_arcs(); ++a) {
-    const auto h = g.arc(a).halfedges.front();
+    const auto h = side_halfedge(mesh, g, uses, 2 * a);
     for(auto side : {h, mesh.opposite(h)})
       patch_arcs[mesh.is_border(side) ? border_loop[side] : g.patch_of_face(mesh.face(side))].push_back(a);
   }

@@ -42,9 +42,12 @@ class Comparer
 public:
   // The reference searches without the staircase bounds (none fit in 0 entries): it prunes by
   // energy alone, so it also checks that the bounds drop no move.
-  Comparer(const Mesh& m, Layout& layout)
+  Comparer(const Mesh& m, Layout& layout, bool slanted)
     : mesh_(m), layout_(layout), no_bounds_(layout, 0), reference_(layout, &no_bounds_), fast_(layout), corridor_(layout)
-  {}
+  {
+    reference_.allow_slanted_crossings(slanted);
+    fast_.allow_slanted_crossings(slanted);
+  }
 
   // Compares both enumerations from the two open ports, then goes `depth` moves deeper along the
   // reference's best continuations.
@@ -130,13 +133,13 @@ private:
   QD::internal::Corridor<Mesh> corridor_;
 };
 
-Comparison compare_on(const Mesh& m)
+Comparison compare_on(const Mesh& m, bool slanted)
 {
   const Graph g = QD::extract_separatrix_graph(m);
   const QD::Separatrix_energy<Mesh> energy(m, g.indices(), 5.0, CGAL::parameters::default_values());
   Layout layout(m, g.indices(), energy);
   for(const auto& s : g.separatrices()) layout.add(s.halfedges, s.on_boundary);
-  Comparer comparer(m, layout);
+  Comparer comparer(m, layout, slanted);
   Comparison c;
   const std::size_t n = layout.number_of_separatrices();
   for(Id s = 0; s < n; ++s) {
@@ -150,10 +153,10 @@ Comparison compare_on(const Mesh& m)
   return c;
 }
 
-void expect_same_moves(const std::string& name, const Mesh& m)
+void expect_same_moves(const std::string& name, const Mesh& m, bool slanted = false)
 {
   SCOPED_TRACE(name);
-  const Comparison c = compare_on(m);
+  const Comparison c = compare_on(m, slanted);
   std::cout << name << ": " << c.searches << " searches (" << c.walled << " with a walled corridor), " << c.moves
             << " moves of the reference (" << c.beyond_paper << " continuations beyond the paper's wall nodes), "
             << c.missed << " missed (" << c.missed_in_corridor << " to a wall node), " << c.other_energy << " with another energy; " << c.reference_seconds << " s vs " << c.fast_seconds << " s; " << c.stopped_early << " searches stopped early, "
@@ -176,6 +179,19 @@ TEST(Corridors, SameMovesAsTheMeshSearchOnSharedMeshes)
     ASSERT_FALSE(QD::read_quad_mesh(file.string(), m).has_errors());
     if(QD::extract_separatrix_graph(m).number_of_separatrices() == 0) continue;
     expect_same_moves(file.filename().string(), m);
+  }
+}
+
+// With slanted crossings (R1') allowed in both, on the fully crossed QuadriFlow meshes, where
+// nearly every drift step shares an edge: two moves deep, the walls walked over crossings at a
+// slant still give every move the reference makes to a wall node.
+TEST(Corridors, SameMovesAsTheMeshSearchWithSlantedCrossings)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* name : {"spot_qf1500_quad.obj", "homer_qf1500_quad.obj", "joint_qf1500_quad.obj"}) {
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / ".." / "wild" / name).string(), m).has_errors());
+    expect_same_moves(std::string(name) + ", slanted crossings", m, true);
   }
 }
 

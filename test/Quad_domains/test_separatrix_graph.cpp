@@ -10,9 +10,11 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Quad_domains/Quad_domain.h>
 #include <CGAL/Quad_domains/extract_separatrix_graph.h>
 #include <CGAL/Quad_domains/generate_quad_meshes.h>
 #include <CGAL/Quad_domains/read_quad_mesh.h>
+#include <CGAL/Quad_domains/write_separatrices_OBJ.h>
 
 #include <boost/graph/planar_face_traversal.hpp>
 
@@ -253,6 +255,112 @@ TEST(Boundary, GridWithHole)
   EXPECT_EQ(g.number_of_patches(), 8u);
   EXPECT_EQ(check_graph(m, g), 8u);
   check_face_traversal(m, g);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Slanted crossings (R1'): on a 6 x 6 grid, a vertical separatrix A that drifts by one step
+// where it meets a horizontal one B shares that step's edge with B: one crossing, four
+// rectangles, as for the straight crossing. Both directions of each, drifting either way.
+
+using Chain = std::vector<halfedge_descriptor>;
+
+// The chain through the grid points `xy` (consecutive ones adjacent).
+Chain grid_chain(const Mesh& m, const std::vector<std::array<int, 2>>& xy)
+{
+  std::map<std::array<int, 2>, vertex_descriptor> at;
+  for(auto v : m.vertices()) at[{int(std::lround(m.point(v).x())), int(std::lround(m.point(v).y()))}] = v;
+  Chain c;
+  for(std::size_t i = 1; i < xy.size(); ++i) c.push_back(CGAL::halfedge(at.at(xy[i - 1]), at.at(xy[i]), m).first);
+  return c;
+}
+
+Chain reversed(const Mesh& m, Chain c)
+{
+  std::reverse(c.begin(), c.end());
+  for(auto& h : c) h = m.opposite(h);
+  return c;
+}
+
+std::vector<std::array<int, 2>> column(int x, int y0, int y1)
+{
+  std::vector<std::array<int, 2>> p;
+  for(int y = y0; y <= y1; ++y) p.push_back({x, y});
+  return p;
+}
+
+TEST(SlantedCrossing, OneCrossingAndFourRectangles)
+{
+  Mesh m;
+  QD::make_quad_grid(6, 6, {}, m);
+  const std::vector<Chain> boundary = QD::extract_separatrix_graph(m).halfedge_chains();
+  std::vector<std::array<int, 2>> row;
+  for(int x = 0; x <= 6; ++x) row.push_back({x, 3});
+  for(int drift : {+1, -1}) {
+    // Up x = 2 to the row, one step along it, on up from x = 2 + drift.
+    std::vector<std::array<int, 2>> a = column(2, 0, 3), up = column(2 + drift, 3, 6);
+    a.insert(a.end(), up.begin(), up.end());
+    for(bool a_down : {false, true})
+      for(bool b_left : {false, true}) {
+        SCOPED_TRACE("drift " + std::to_string(drift) + (a_down ? ", A down" : ", A up") + (b_left ? ", B left" : ", B right"));
+        std::vector<Chain> chains = boundary;
+        const Chain ca = grid_chain(m, a), cb = grid_chain(m, row);
+        chains.push_back(a_down ? reversed(m, ca) : ca);
+        chains.push_back(b_left ? reversed(m, cb) : cb);
+        EXPECT_EQ(check_rules(m, chains), 0u);
+        const Graph g(m, chains);
+        EXPECT_EQ(g.number_of_slanted_crossings(), 1u);
+        EXPECT_EQ(g.number_of_crossings(), 1u);
+        EXPECT_EQ(g.number_of_patches(), 4u);
+        EXPECT_EQ(check_graph(m, g, false), 4u);
+        check_face_traversal(m, g);
+        // The node is where A turns onto the shared edge; the edge's other end is no node.
+        const halfedge_descriptor shared = grid_chain(m, {{2, 3}, {2 + drift, 3}}).front();
+        const vertex_descriptor turn = a_down ? m.target(shared) : m.source(shared);
+        ASSERT_NE(g.node_of_vertex(turn), Graph::none);
+        EXPECT_EQ(g.node(g.node_of_vertex(turn)).kind, Node_kind::crossing);
+        EXPECT_EQ(g.node_of_vertex(a_down ? m.source(shared) : m.target(shared)), Graph::none);
+        EXPECT_EQ(g.slanted_separatrix_of_halfedge(shared), chains.size() - 2);
+        EXPECT_EQ(g.separatrix_of_halfedge(shared), chains.size() - 1);
+        EXPECT_THROW(QD::make_quad_domain(g), std::invalid_argument);
+        // The OBJ output stays one 'l' line per separatrix; read back, the same graph.
+        std::stringstream obj;
+        ASSERT_TRUE(QD::write_separatrices_OBJ(obj, g));
+        std::vector<Chain> lines;
+        std::vector<vertex_descriptor> by_number(1);
+        for(auto v : m.vertices()) by_number.push_back(v);
+        for(std::string line; std::getline(obj, line);) {
+          if(line.rfind("l ", 0) != 0) continue;
+          std::istringstream in(line.substr(2));
+          std::size_t u, v;
+          in >> u;
+          lines.emplace_back();
+          while(in >> v) {
+            lines.back().push_back(CGAL::halfedge(by_number[u], by_number[v], m).first);
+            u = v;
+          }
+        }
+        EXPECT_TRUE(lines == chains);
+        EXPECT_EQ(Graph(m, lines).number_of_slanted_crossings(), 1u);
+      }
+  }
+}
+
+// The trap of pairing turns by their sides alone: in a staircase, the step between two turn
+// pairs also has turns at both of its ends, yet a separatrix straight along it breaks patches.
+TEST(SlantedCrossing, NotOnTheStepBetweenTwoTurnPairs)
+{
+  Mesh m;
+  QD::make_quad_grid(6, 6, {}, m);
+  std::vector<Chain> chains = QD::extract_separatrix_graph(m).halfedge_chains();
+  chains.push_back(grid_chain(m, {{1, 0}, {1, 1}, {2, 1}, {2, 2}, {3, 2}, {3, 3}, {3, 4}, {3, 5}, {3, 6}}));
+  chains.push_back(grid_chain(m, column(2, 0, 6)));
+  EXPECT_GT(check_rules(m, chains, false), 0u);
+  // The same staircase crossed at a transverse step is fine.
+  chains.back() = grid_chain(m, {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}, {5, 1}, {6, 1}});
+  EXPECT_EQ(check_rules(m, chains), 0u);
+  const Graph g(m, chains);
+  EXPECT_EQ(g.number_of_slanted_crossings(), 1u);
+  EXPECT_EQ(check_graph(m, g, false), g.number_of_patches());
 }
 
 // ---------------------------------------------------------------------------------------------

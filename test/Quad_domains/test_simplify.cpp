@@ -313,6 +313,36 @@ TEST(Simplify, BudgetDoublesWhileTheFirstScanFindsNothing)
   EXPECT_EQ(f.number_of_patches(), 66u);
 }
 
+// Slanted crossings (R1'): on QuadriFlow's meshes separatrices cross at nearly every vertex,
+// so that a drift step almost always lands on another separatrix's edge. Allowing it, checked
+// after every cycle (the independent rule check counts each slanted crossing once, the Euler
+// identity holds, every patch is a rectangle), takes them further than R1-R4 alone.
+TEST(Simplify, SlantedCrossingsOnFullyCrossedMeshes)
+{
+  QUAD_DOMAINS_REQUIRE_SHARED_DATA(dir);
+  for(const char* name : {"homer_qf1500_quad.obj", "spot_qf1500_quad.obj"}) {
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_FALSE(QD::read_quad_mesh((std::filesystem::path(dir) / ".." / "wild" / name).string(), m).has_errors());
+    Graph plain = QD::extract_separatrix_graph(m), slanted = QD::extract_separatrix_graph(m);
+    const std::size_t before = plain.number_of_patches();
+    QD::simplify_separatrix_graph(plain);
+    const auto st = simplify_checked(m, slanted, QD::parameters::drift_weight(5.0).slanted_crossings(true));
+    std::cout << name << ": " << before << " -> " << plain.number_of_patches() << " patches under R1-R4, "
+              << slanted.number_of_patches() << " with slanted crossings (" << slanted.number_of_slanted_crossings()
+              << " of them), " << st.cycles << " cycles\n";
+    EXPECT_GT(slanted.number_of_slanted_crossings(), 0u);
+    EXPECT_LT(slanted.number_of_patches(), plain.number_of_patches());
+  }
+  // Not fewer everywhere: the greedy search may end elsewhere (fandisk: 66 under R1-R4, 91).
+  Mesh m;
+  ASSERT_FALSE(QD::read_quad_mesh(dir + "/fandisk_quad.off", m).has_errors());
+  Graph g = QD::extract_separatrix_graph(m);
+  simplify_checked(m, g, QD::parameters::drift_weight(5.0).slanted_crossings(true));
+  EXPECT_GT(g.number_of_slanted_crossings(), 0u);
+  EXPECT_LT(g.number_of_patches(), 408u);
+}
+
 // The shape guard bounds what the domain's sizing will see: the spread in input edges of every
 // side class of the simplified layout, counted again on its Quad_domain (classes from the
 // domain's gluing, the edges of the arcs), stays within the bound (the input's own layout: 1);

@@ -98,6 +98,7 @@ public:
   {
     std::size_t moves_per_cycle = 200;
     double max_class_spread = std::numeric_limits<double>::infinity();
+    bool slanted_crossings = false; // R1'
     std::size_t max_moves = std::numeric_limits<std::size_t>::max();
     double time_limit = std::numeric_limits<double>::infinity();
     Opening_scan opening_scan = Opening_scan::restart;
@@ -115,6 +116,7 @@ public:
       settings_(settings)
   {
     if(settings_.threads > 1) worker_.reset(new Worker_thread());
+    for(Port_enumeration& p : ports_) p.search.allow_slanted_crossings(settings_.slanted_crossings);
   }
 
   Simplification_statistics run()

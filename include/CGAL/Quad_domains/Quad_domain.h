@@ -12,6 +12,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -186,12 +187,17 @@ private:
 /// \ingroup PkgQuadDomainsRef
 /// The domain of a separatrix graph whose patches are all rectangles (Sec. 4.1); a side whose arc
 /// lies on the mesh's boundary is `Quad_domain::unglued`. Throws `std::invalid_argument` naming a
-/// patch that is not one.
+/// patch that is not one, or when the graph has slanted crossings (not taken yet).
 template <class PolygonMesh>
 Quad_domain make_quad_domain(const Separatrix_graph<PolygonMesh>& graph)
 {
   Quad_domain d;
   const std::size_t none = Quad_domain::none;
+  // The parametrization maps every arc along its mesh edges, and a slanted crossing's edge
+  // would run along two perpendicular sides at once.
+  if(graph.number_of_slanted_crossings() > 0)
+    throw std::invalid_argument("the separatrix graph has " + std::to_string(graph.number_of_slanted_crossings()) +
+                                " slanted crossings (R1'), which the domain of rectangles does not take yet");
   d.rectangle_of_patch_.assign(graph.number_of_patches(), none);
   d.side_of_dart_.assign(graph.number_of_darts(), Domain_side{none, 0});
   for(std::size_t p = 0; p < graph.number_of_patches(); ++p) {

@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_domains/internal/Mesh_indices.h>
 #include <CGAL/Quad_domains/internal/Mesh_topology.h>
+#include <CGAL/Quad_domains/internal/Slanted_crossings.h>
 #include <CGAL/Quad_domains/internal/trace_separatrices.h>
 
 #include <CGAL/assertions.h>
@@ -20,6 +21,7 @@
 
 #include <cstddef>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -28,7 +30,7 @@ namespace Quad_domains {
 /// What a node of the separatrix graph is.
 enum class Node_kind {
   singular, ///< an irregular vertex of the mesh (Sec. 3.8)
-  crossing, ///< a regular vertex where two separatrix passages cross
+  crossing, ///< a regular vertex where two separatrix passages cross; for a slanted crossing (R1', see `Separatrix_graph::number_of_slanted_crossings()`), the vertex where one turns onto the edge both run along
   boundary, ///< a regular boundary vertex where a separatrix ends
   anchor    ///< a regular vertex made a node so that every patch can be a disk: on a closed component without singular vertices (a torus) the node whose separatrices go round its two grid loops; on a boundary loop without singular vertices its first vertex (of its first border halfedge in the mesh's order), where a separatrix ends
 };
@@ -44,8 +46,11 @@ enum class Node_kind {
 ///
 /// The graph is built from the separatrices given as halfedge chains, each from a port (an
 /// outgoing halfedge of a singular vertex) to a port or to the boundary; the chains must obey
-/// R1-R3 of DESIGN.md (no shared edge, regular interior vertices, at most two straight passages
-/// per vertex). `extract_separatrix_graph()` traces the chains of an input mesh.
+/// R1-R3 (no shared edge, regular interior vertices, at most two passages per vertex, both
+/// straight where there are two), with one exception, R1': an edge may be the transverse step
+/// of one separatrix and a straight step of another whose two passages are the only ones at its
+/// endpoints (a slanted crossing, one node). `extract_separatrix_graph()` traces the chains of an
+/// input mesh, which go straight everywhere.
 template <class PolygonMesh>
 class Separatrix_graph
 {
@@ -155,6 +160,8 @@ public:
     halfedge_separatrix_ = std::move(other.halfedge_separatrix_);
     halfedge_arc_ = std::move(other.halfedge_arc_);
     halfedge_dart_ = std::move(other.halfedge_dart_);
+    slanted_ = std::move(other.slanted_);
+    halfedge_slant_ = std::move(other.halfedge_slant_);
     face_patch_ = std::move(other.face_patch_);
     rotation_ = std::move(other.rotation_);
     rotation_position_ = std::move(other.rotation_position_);
@@ -225,9 +232,21 @@ public:
     for(const Separatrix& s : separatrices_) n += s.halfedges.size();
     return n;
   }
-  /// The separatrix through the edge of `h`, or `none`.
+  /// Number of slanted crossings (R1'): edges shared by two separatrices, the transverse step of
+  /// one and a straight step of the other. Each is one node of kind `Node_kind::crossing`, at
+  /// the vertex where the first separatrix turns onto the edge.
+  std::size_t number_of_slanted_crossings() const { return slanted_.size(); }
+  /// The separatrix whose transverse step the edge of `h` is, when that edge is a slanted
+  /// crossing's; `none` otherwise.
+  std::size_t slanted_separatrix_of_halfedge(halfedge_descriptor h) const
+  {
+    const std::size_t x = halfedge_slant_[index_(h)];
+    return x == none ? none : slanted_[x].turning;
+  }
+  /// The separatrix through the edge of `h`, or `none` (on a slanted crossing's edge: the one
+  /// that goes straight along it).
   std::size_t separatrix_of_halfedge(halfedge_descriptor h) const { return halfedge_separatrix_[index_(h)]; }
-  /// The arc through the edge of `h`, or `none`.
+  /// The arc through the edge of `h`, or `none` (on a slanted crossing's edge: the straight separatrix's).
   std::size_t arc_of_halfedge(halfedge_descriptor h) const { return halfedge_arc_[index_(h)]; }
 
   // ---- darts and the rotation system
@@ -252,7 +271,20 @@ public:
     const Halfedge_chain& c = arc(d / 2).halfedges;
     return is_forward_dart(d) ? c.front() : opposite(c.back(), *mesh_);
   }
-  /// The dart that leaves along `h`, or `none`.
+  /// A halfedge along dart `d` whose face (or border) is on the dart's left: the first one, or
+  /// the first not on the edge of a slanted crossing, which the patch on the left of the
+  /// straight separatrix's dart may not touch.
+  halfedge_descriptor dart_face_halfedge(std::size_t d) const
+  {
+    const Halfedge_chain& c = arc(d / 2).halfedges;
+    for(std::size_t k = 0; k < c.size(); ++k) {
+      const halfedge_descriptor h = is_forward_dart(d) ? c[k] : opposite(c[c.size() - 1 - k], *mesh_);
+      if(halfedge_slant_[index_(h)] == none) return h;
+    }
+    return dart_halfedge(d);
+  }
+  /// The dart that leaves along `h`, or `none` (on the edge of a slanted crossing: the dart of
+  /// the separatrix that goes straight along it).
   std::size_t dart_of_halfedge(halfedge_descriptor h) const { return halfedge_dart_[index_(h)]; }
   /// The darts around node `n`, counter-clockwise.
   const std::vector<std::size_t>& rotation(std::size_t n) const { return rotation_[n]; }
@@ -268,7 +300,7 @@ public:
   /// The patch on the left of `d` (`none` for the outer side of a boundary arc).
   std::size_t dart_left_patch(std::size_t d) const
   {
-    const halfedge_descriptor h = dart_halfedge(d);
+    const halfedge_descriptor h = dart_face_halfedge(d);
     return is_border(h, *mesh_) ? none : patch_of_face(face(h, *mesh_));
   }
   /// The rotation system as a Boost `PlanarEmbedding`: the arcs around each node, counter-clockwise.
@@ -344,6 +376,9 @@ private:
   std::vector<std::size_t> halfedge_separatrix_; // per halfedge (both of an edge)
   std::vector<std::size_t> halfedge_arc_;        // per halfedge (both of an edge)
   std::vector<std::size_t> halfedge_dart_;       // per halfedge: the dart leaving along it
+  typedef internal::Slanted_crossing<PolygonMesh> Slant;
+  std::vector<Slant> slanted_;
+  std::vector<std::size_t> halfedge_slant_;      // per halfedge: its slanted crossing, or none
   std::vector<std::size_t> face_patch_;          // per face
   std::vector<std::vector<std::size_t>> rotation_;
   std::vector<std::size_t> rotation_position_;   // per dart
@@ -359,18 +394,32 @@ void Separatrix_graph<PolygonMesh>::build(std::vector<Halfedge_chain> chains, Ed
   for(vertex_descriptor v : vertices(*mesh_)) irregular_[index_(v)] = internal::is_irregular(v, *mesh_) ? 1 : 0;
 
   halfedge_separatrix_.assign(index_.halfedge_bound(), none);
+  std::vector<std::size_t> second(index_.halfedge_bound(), none);
   separatrices_.resize(chains.size());
   for(std::size_t s = 0; s < chains.size(); ++s) {
     CGAL_precondition(!chains[s].empty());
     bool boundary = true, crease = true;
     for(halfedge_descriptor h : chains[s]) {
-      CGAL_precondition_msg(halfedge_separatrix_[index_(h)] == none, "R1: an edge carries two separatrices");
-      halfedge_separatrix_[index_(h)] = halfedge_separatrix_[index_(opposite(h, *mesh_))] = s;
+      std::vector<std::size_t>& user = halfedge_separatrix_[index_(h)] == none ? halfedge_separatrix_ : second;
+      CGAL_precondition_msg(user[index_(h)] == none, "R1: an edge carries three separatrices");
+      user[index_(h)] = user[index_(opposite(h, *mesh_))] = s;
       boundary = boundary && is_border_edge(h, *mesh_);
       crease = crease && get(ecm, edge(h, *mesh_));
     }
     separatrices_[s].on_boundary = boundary;
     separatrices_[s].on_crease = crease;
+  }
+  std::string error;
+  slanted_.clear();
+  const bool r1 = internal::find_slanted_crossings(chains, *mesh_, index_, halfedge_separatrix_, second, slanted_, error);
+  CGAL_precondition_msg(r1, error.c_str());
+  (void)r1;
+  halfedge_slant_.assign(index_.halfedge_bound(), none);
+  for(std::size_t i = 0; i < slanted_.size(); ++i) {
+    // The separatrix that goes straight along the edge is the one the per-halfedge tables name.
+    const halfedge_descriptor e = slanted_[i].edge;
+    halfedge_separatrix_[index_(e)] = halfedge_separatrix_[index_(opposite(e, *mesh_))] = slanted_[i].straight;
+    halfedge_slant_[index_(e)] = halfedge_slant_[index_(opposite(e, *mesh_))] = i;
   }
   build_nodes(chains);
   build_arcs(chains);
@@ -393,6 +442,9 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
       ++p;
     }
   }
+  // A slanted crossing is one node, at the vertex where its turning separatrix enters the edge.
+  std::vector<char> slant_far_end(index_.vertex_bound(), 0);
+  for(const Slant& x : slanted_) slant_far_end[index_(target(x.edge, *mesh_))] = 1;
   node_of_vertex_.assign(index_.vertex_bound(), none);
   std::vector<char> loop_anchor(index_.vertex_bound(), 0);
   for(halfedge_descriptor h : internal::boundary_loop_anchors(*mesh_, index_, [&](vertex_descriptor v) { return irregular_[index_(v)] != 0; }))
@@ -403,9 +455,10 @@ void Separatrix_graph<PolygonMesh>::build_nodes(const std::vector<Halfedge_chain
     if(irregular_[i]) {
       CGAL_precondition_msg(passages[i] == 0, "R2: a separatrix passes through a singular vertex");
       kind = Node_kind::singular;
-    } else if(passages[i] == 2) {
+    } else if(passages[i] == 2 && !slant_far_end[i]) {
       kind = Node_kind::crossing;
     } else if(is_end[i]) {
+      CGAL_precondition(!slant_far_end[i]);
       kind = is_border(v, *mesh_) && !loop_anchor[i] ? Node_kind::boundary : Node_kind::anchor;
     } else {
       continue;
@@ -429,8 +482,11 @@ void Separatrix_graph<PolygonMesh>::build_arcs(const std::vector<Halfedge_chain>
       a.target_node = to;
       a.separatrix = s;
       a.index = arcs_.size();
-      for(halfedge_descriptor g : a.halfedges)
-        halfedge_arc_[index_(g)] = halfedge_arc_[index_(opposite(g, *mesh_))] = a.index;
+      for(halfedge_descriptor g : a.halfedges) {
+        const std::size_t x = halfedge_slant_[index_(g)];
+        if(x != none) (slanted_[x].turning == s ? slanted_[x].turning_arc : slanted_[x].straight_arc) = a.index;
+        if(x == none || slanted_[x].straight == s) halfedge_arc_[index_(g)] = halfedge_arc_[index_(opposite(g, *mesh_))] = a.index;
+      }
       separatrices_[s].arcs.push_back(a.index);
       arcs_.push_back(add_edge(node_descriptor(from), node_descriptor(to), a, graph_).first);
       a = Arc();
@@ -444,7 +500,11 @@ template <class PolygonMesh>
 void Separatrix_graph<PolygonMesh>::build_rotation()
 {
   halfedge_dart_.assign(index_.halfedge_bound(), none);
-  for(std::size_t d = 0; d < number_of_darts(); ++d) halfedge_dart_[index_(dart_halfedge(d))] = d;
+  for(std::size_t d = 0; d < number_of_darts(); ++d) {
+    const std::size_t i = index_(dart_halfedge(d)), x = halfedge_slant_[i];
+    if(x != none) (arc_of_dart(d) == slanted_[x].turning_arc ? slanted_[x].turning_dart : slanted_[x].straight_dart) = d;
+    if(x == none || arc_of_dart(d) == slanted_[x].straight_arc) halfedge_dart_[i] = d;
+  }
 
   rotation_.assign(number_of_nodes(), {});
   embedding_.assign(number_of_nodes(), {});
@@ -455,11 +515,21 @@ void Separatrix_graph<PolygonMesh>::build_rotation()
     const halfedge_descriptor start = opposite(halfedge(node(n).vertex, *mesh_), *mesh_);
     halfedge_descriptor h = start;
     do {
-      const std::size_t d = halfedge_dart_[index_(h)];
-      if(d != none) {
-        rotation_position_[d] = rotation_[n].size();
-        rotation_[n].push_back(d);
-        embedding_[n].push_back(arcs_[arc_of_dart(d)]);
+      const std::size_t d = halfedge_dart_[index_(h)], x = halfedge_slant_[index_(h)];
+      std::size_t darts[2] = {d, none};
+      if(x != none && slanted_[x].edge == h) {
+        // Both leave along the shared edge; counter-clockwise, the straight one comes first
+        // when the turning one turns left at the edge's far end.
+        const Halfedge_chain& turning = arc(slanted_[x].turning_arc).halfedges;
+        const bool left = turning.size() > 1 && turning[1] == next(h, *mesh_);
+        darts[left ? 0 : 1] = slanted_[x].straight_dart;
+        darts[left ? 1 : 0] = slanted_[x].turning_dart;
+      }
+      for(std::size_t k : darts) {
+        if(k == none) continue;
+        rotation_position_[k] = rotation_[n].size();
+        rotation_[n].push_back(k);
+        embedding_[n].push_back(arcs_[arc_of_dart(k)]);
       }
       h = opposite(prev(h, *mesh_), *mesh_);
     } while(h != start);

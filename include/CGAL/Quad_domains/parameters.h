@@ -50,7 +50,8 @@ namespace internal_np {
 /// A chain of named parameters: a `CGAL::Named_function_parameters` (so every function of CGAL
 /// reads it) whose member functions add both CGAL's names and the package's, in any order.
 /// Start a chain with a function of `CGAL::Quad_domains::parameters`. The package's names:
-/// - `drift_weight`, `field_direction_map`, `feature_handling`, `moves_per_cycle`, `max_moves`,
+/// - `drift_weight`, `field_direction_map`, `feature_handling`, `moves_per_cycle`, `max_class_spread`,
+///   `slanted_crossings`, `max_moves`,
 ///   `time_limit`, `opening_scan`, `configuration_memory`, `candidate_enumeration`,
 ///   `retry_unchanged_openings`, `number_of_threads`, `cycle_visitor`, `progress`: the
 ///   simplification, see `simplify_separatrix_graph()`;

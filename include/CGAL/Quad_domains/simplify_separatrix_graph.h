@@ -116,6 +116,16 @@ Separatrix_measure measure_separatrix_graph(const Separatrix_graph<PolygonMesh>&
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{infinity}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{slanted_crossings}
+///     \cgalParamDescription{whether new separatrices may cross others at a slant (R1'): share an
+///       edge that is the transverse step of one and a straight step of the other, whose two
+///       passages are the only ones at its ends; one crossing
+///       (`Separatrix_graph::number_of_slanted_crossings()`). Without it no separatrix can drift
+///       where every edge already belongs to one (fully crossed inputs, as remeshers make them).
+///       The domain of rectangles does not take such graphs yet (`make_quad_domain()` throws)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_moves}
 ///     \cgalParamDescription{a budget of moves for the whole run; when it runs out the current cycle
 ///       is undone and the last consistent graph is kept (`Simplification_statistics::budget_exhausted`)}
@@ -197,6 +207,7 @@ Simplification_statistics simplify_separatrix_graph(Separatrix_graph<PolygonMesh
   Settings settings;
   settings.moves_per_cycle = choose_parameter(get_parameter(np, internal_np::moves_per_cycle), settings.moves_per_cycle);
   settings.max_class_spread = choose_parameter(get_parameter(np, internal_np::max_class_spread), settings.max_class_spread);
+  settings.slanted_crossings = choose_parameter(get_parameter(np, internal_np::slanted_crossings), settings.slanted_crossings);
   settings.max_moves = choose_parameter(get_parameter(np, internal_np::max_moves), settings.max_moves);
   settings.time_limit = choose_parameter(get_parameter(np, internal_np::time_limit), settings.time_limit);
   settings.opening_scan = choose_parameter(get_parameter(np, internal_np::opening_scan), settings.opening_scan);

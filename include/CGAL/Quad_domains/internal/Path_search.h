@@ -5,7 +5,8 @@
 // side (monotone drift), each followed by the turn back; it starts and ends with an F step. It
 // shares no edge with another separatrix, turns only at vertices no other separatrix passes,
 // goes straight through a vertex at most one other separatrix crosses, and never through a
-// singular vertex. Continuations end at a port used by a separatrix that the move deletes:
+// singular vertex; where slanted crossings are allowed, it may also share an edge with one
+// other separatrix as R1' says (internal/Slanted_crossings.h). Continuations end at a port used by a separatrix that the move deletes:
 // that separatrix (the path's tag) counts as gone, but only one may (DESIGN.md, first trap).
 // On a mesh with boundary a path may also end at a regular boundary vertex: a free end, which
 // closes its open port alone, or the free end of the separatrix it deletes.
@@ -165,6 +166,9 @@ public:
       run(from, other_open, budget, labels_per_state_, out);
     }
   }
+
+  /// Whether a path may share an edge with another separatrix by R1' (a slanted crossing).
+  void allow_slanted_crossings(bool allow) { slanted_ = allow; }
 
   bool complete() const { return found_below_ == std::numeric_limits<double>::infinity(); }
   double found_below() const { return found_below_; }
@@ -417,7 +421,7 @@ private:
     const Label l = labels_[li];
     for_each_staircase_step(*layout_, l.h, l.transverse, l.side, [&](halfedge_descriptor out, bool straight, unsigned transverse, unsigned side) {
       Id tags[2];
-      const int n = successor_tags(l.h, out, straight, l.tag, tags);
+      const int n = successor_tags(l.h, out, straight, l.transverse != 0, transverse != 0, l.tag, tags);
       if(n == 0) return;
       const double cost = l.cost + (transverse ? layout_->cost_across(out) : layout_->cost_along(out));
       for(int i = 0; i < n; ++i) push(Label{cost, out, li, tags[i], (unsigned char)transverse, (unsigned char)side});
@@ -426,8 +430,10 @@ private:
 
   // Which tags a step from `in` to `out` at vertex target(in) can carry: 0 when the step
   // breaks R1-R3 whatever is deleted, else the tag after it (two choices when the step goes
-  // straight through a crossing: either of its separatrices may be the deleted one).
-  int successor_tags(halfedge_descriptor in, halfedge_descriptor out, bool straight, Id tag, Id tags[2]) const
+  // straight through a crossing: either of its separatrices may be the deleted one). With
+  // slanted crossings allowed, a step may also share its edge with one separatrix by R1'.
+  int successor_tags(halfedge_descriptor in, halfedge_descriptor out, bool straight, bool in_transverse,
+                     bool out_transverse, Id tag, Id tags[2]) const
   {
     Id must = none;
     auto need_gone = [&](Id s) {
@@ -439,13 +445,22 @@ private:
       }
       return must == s;
     };
-    const Id owner = layout_->edge_owner(out);
-    if(owner != none && !need_gone(owner)) return 0;
     const vertex_descriptor w = target(in, *mesh_);
+    // The separatrices sharing an edge with the path by R1' at w: along `in` (laid before),
+    // along `out` (if this step may share it).
+    const Id shared_in = slanted_ ? shared_by_r1(in, tag) : none;
+    const Id shared_out = slanted_ ? slanted_step(in, out, straight, out_transverse, tag) : none;
+    if(shared_in != none && !in_transverse && !straight) return 0; // straight through both ends
+    const Id owner = layout_->edge_owner(out), second = slanted_ ? layout_->second_owner(out) : none; // none without R1'
+    for(Id o : {owner, second})
+      if(o != none && o != shared_out && !need_gone(o)) return 0;
     const auto& p = layout_->passages(w);
     const std::size_t n = layout_->passage_count(w);
-    for(std::size_t i = 0; i < n; ++i)
-      if((!straight || !p[i].straight) && !need_gone(p[i].separatrix)) return 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      const Id x = p[i].separatrix;
+      if(x == shared_in || x == shared_out) continue;
+      if((!straight || !p[i].straight) && !need_gone(x)) return 0;
+    }
     const Id chosen = tag != none ? tag : must;
     if(straight && n == 2 && p[0].separatrix != chosen && p[1].separatrix != chosen) {
       // A crossing already: going straight through it needs one of its two separatrices gone.
@@ -457,6 +472,44 @@ private:
     }
     tags[0] = chosen;
     return 1;
+  }
+
+  // The separatrix other than `tag` on the edge of `h`, if the path's step `h` shares it by R1'
+  // (the only way a step not deleting it can): `none` otherwise.
+  Id shared_by_r1(halfedge_descriptor h, Id tag) const
+  {
+    const Id a = layout_->edge_owner(h), b = layout_->second_owner(h);
+    if(b != none) return a == tag ? b : b == tag ? a : none;
+    return a == tag ? none : a;
+  }
+
+  // The separatrix that the step from `in` to `out` shares its edge with by R1', or `none`:
+  // the path turns onto an S step along which another separatrix goes straight, or goes
+  // straight along another's S step; either way, that one is the only other passage at both
+  // ends of the edge (the tag counts as gone).
+  Id slanted_step(halfedge_descriptor in, halfedge_descriptor out, bool straight, bool out_transverse, Id tag) const
+  {
+    if(is_border_edge(out, *mesh_)) return none;
+    const Id x = shared_by_r1(out, tag);
+    if(x == none) return none;
+    const bool x_turns_here = layout_->turning_owner(out) == x;
+    if(out_transverse ? (straight || x_turns_here) : (!straight || !x_turns_here)) return none;
+    for(vertex_descriptor v : {target(in, *mesh_), target(out, *mesh_)}) {
+      const auto& p = layout_->passages(v);
+      std::size_t others = 0;
+      bool x_here = false, x_straight = false;
+      for(std::size_t i = 0; i < layout_->passage_count(v); ++i) {
+        if(p[i].separatrix == tag) continue;
+        if(p[i].separatrix != x) {
+          ++others;
+        } else {
+          x_here = true;
+          x_straight = p[i].straight;
+        }
+      }
+      if(others > 0 || !x_here || x_straight == x_turns_here) return none;
+    }
+    return x;
   }
 
   void accept(std::uint32_t li, std::vector<Candidate>& out)
@@ -533,6 +586,7 @@ private:
   const PolygonMesh* mesh_;
   std::unique_ptr<Staircase_distances<PolygonMesh>> own_stairs_;
   Staircase_distances<PolygonMesh>* stairs_;
+  bool slanted_ = false;
   bool aiming_ = false, closing_apart_ = false; // in aim_closing(); the closing move found by it
   typedef typename Staircase_distances<PolygonMesh>::Bound Bound;
   const Bound* to_go_ = nullptr;

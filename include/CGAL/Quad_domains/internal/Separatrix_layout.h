@@ -1,11 +1,13 @@
 // The separatrices laid on the mesh while the graph is simplified: which separatrix owns each
-// edge, the passages through each vertex (for R1-R3 of DESIGN.md section 2), which port each
-// separatrix uses, and the hash of the pairing of ports (Sec. 3.6).
+// edge (two on a slanted crossing's edge, R1': internal/Slanted_crossings.h), the passages
+// through each vertex (for R1-R3 of DESIGN.md section 2), which port each separatrix uses, and
+// the hash of the pairing of ports (Sec. 3.6).
 #ifndef CGAL_QUAD_DOMAINS_INTERNAL_SEPARATRIX_LAYOUT_H
 #define CGAL_QUAD_DOMAINS_INTERNAL_SEPARATRIX_LAYOUT_H
 
 #include <CGAL/Quad_domains/Separatrix_energy.h>
 #include <CGAL/Quad_domains/internal/Mesh_indices.h>
+#include <CGAL/Quad_domains/internal/Slanted_crossings.h>
 #include <CGAL/Quad_domains/internal/trace_separatrices.h>
 
 #include <CGAL/assertions.h>
@@ -58,7 +60,8 @@ public:
   Separatrix_layout(const PolygonMesh& mesh, const Mesh_indices<PolygonMesh>& index,
                     const Separatrix_energy<PolygonMesh>& energy)
     : mesh_(&mesh), index_(&index), energy_(&energy),
-      edge_owner_(index.halfedge_bound(), none), port_owner_(index.halfedge_bound(), none),
+      edge_owner_(index.halfedge_bound(), none), second_owner_(index.halfedge_bound(), none),
+      turning_owner_(index.halfedge_bound(), none), port_owner_(index.halfedge_bound(), none),
       passages_(index.vertex_bound()), singular_(index.vertex_bound(), 0), border_(index.vertex_bound(), 0),
       steps_(index.halfedge_bound())
   {
@@ -116,7 +119,12 @@ public:
     const std::size_t v = (*index_)(source(h, *mesh_));
     return border_[v] != 0 && singular_[v] == 0;
   }
+  /// The separatrix on the edge of `h` (the first laid of two on a slanted crossing's edge).
   Id edge_owner(halfedge_descriptor h) const { return edge_owner_[(*index_)(h)]; }
+  /// The second separatrix on the edge of `h`, where it is a slanted crossing's; else `none`.
+  Id second_owner(halfedge_descriptor h) const { return second_owner_[(*index_)(h)]; }
+  /// The separatrix whose transverse step (by turn pairing) the edge of `h` is, or `none`.
+  Id turning_owner(halfedge_descriptor h) const { return turning_owner_[(*index_)(h)]; }
   /// The separatrix leaving by port `h`, or `none` when the port is open.
   Id port_owner(halfedge_descriptor h) const { return port_owner_[(*index_)(h)]; }
   const std::array<Passage, 2>& passages(vertex_descriptor v) const { return passages_[(*index_)(v)].p; }
@@ -137,8 +145,10 @@ public:
     return m;
   }
   std::size_t alive_count() const { return alive_; }
-  /// Vertices with two passages.
-  std::size_t crossing_count() const { return crossings_; }
+  /// Crossings: vertices with two straight passages, and slanted crossings' edges.
+  std::size_t crossing_count() const { return crossings_ + slanted_; }
+  /// Slanted crossings: edges with two separatrices (R1').
+  std::size_t slanted_count() const { return slanted_; }
   /// Ends free on the boundary, of the live separatrices.
   std::size_t free_end_count() const { return free_ends_; }
   /// XOR of a hash per pair of connected ports and per open port (Sec. 3.6); a free end counts
@@ -166,12 +176,19 @@ public:
     sep.alive = false;
     --alive_;
     total_energy_ -= sep.energy;
-    for(halfedge_descriptor h : sep.halfedges) edge_owner_[(*index_)(h)] = edge_owner_[(*index_)(opposite(h, *mesh_))] = none;
+    for(halfedge_descriptor h : sep.halfedges) {
+      const std::size_t i = (*index_)(h), o = (*index_)(opposite(h, *mesh_));
+      if(second_owner_[i] != none) --slanted_;
+      edge_owner_[i] = edge_owner_[o] = edge_owner_[i] == s ? second_owner_[i] : edge_owner_[i];
+      second_owner_[i] = second_owner_[o] = none;
+    }
+    set_turning_owner(sep.halfedges, none);
     for_each_passage(sep.halfedges, [&](vertex_descriptor v, bool) {
       Vertex_passages& vp = passages_[(*index_)(v)];
       CGAL_assertion(vp.n > 0 && (vp.p[0].separatrix == s || vp.p[vp.n - 1].separatrix == s));
+      if(vp.n == 2 && vp.p[0].straight && vp.p[1].straight) --crossings_;
       if(vp.n == 2 && vp.p[0].separatrix == s) vp.p[0] = vp.p[1];
-      if(vp.n-- == 2) --crossings_;
+      --vp.n;
     });
     set_port(first_port(s), none);
     set_port(last_port(s), none);
@@ -188,14 +205,18 @@ public:
     ++alive_;
     total_energy_ += sep.energy;
     for(halfedge_descriptor h : sep.halfedges) {
-      CGAL_assertion(edge_owner_[(*index_)(h)] == none);
-      edge_owner_[(*index_)(h)] = edge_owner_[(*index_)(opposite(h, *mesh_))] = s;
+      const std::size_t i = (*index_)(h), o = (*index_)(opposite(h, *mesh_));
+      std::vector<Id>& owner = edge_owner_[i] == none ? edge_owner_ : second_owner_;
+      CGAL_assertion(owner[i] == none);
+      owner[i] = owner[o] = s;
+      if(second_owner_[i] != none) ++slanted_;
     }
+    set_turning_owner(sep.halfedges, s);
     for_each_passage(sep.halfedges, [&](vertex_descriptor v, bool straight) {
       Vertex_passages& vp = passages_[(*index_)(v)];
       CGAL_assertion(vp.n < 2);
       vp.p[vp.n++] = Passage{s, straight};
-      if(vp.n == 2) ++crossings_;
+      if(vp.n == 2 && vp.p[0].straight && vp.p[1].straight) ++crossings_;
     });
     set_port(first_port(s), s);
     set_port(last_port(s), s);
@@ -250,6 +271,12 @@ private:
   };
 
   void set_port(halfedge_descriptor h, Id s) { port_owner_[(*index_)(h)] = s; }
+  void set_turning_owner(const Chain& chain, Id s)
+  {
+    for_each_transverse_step(chain, *mesh_, [&](std::size_t k) {
+      turning_owner_[(*index_)(chain[k])] = turning_owner_[(*index_)(opposite(chain[k], *mesh_))] = s;
+    });
+  }
   void count_loop_ends(Id s, int change)
   {
     if(loop_of_.empty()) return;
@@ -269,13 +296,15 @@ private:
   const Mesh_indices<PolygonMesh>* index_;
   const Separatrix_energy<PolygonMesh>* energy_;
   std::vector<Separatrix> separatrices_;
-  std::vector<Id> edge_owner_;  // per halfedge, both of an edge
+  std::vector<Id> edge_owner_;    // per halfedge, both of an edge
+  std::vector<Id> second_owner_;  // per halfedge: the other separatrix of a slanted crossing
+  std::vector<Id> turning_owner_; // per halfedge: the separatrix whose transverse step it is
   std::vector<Id> port_owner_;  // per halfedge leaving a singular vertex, or a free end
   std::vector<Vertex_passages> passages_;
   std::vector<char> singular_, border_;
   std::vector<Steps> steps_;
   double total_energy_ = 0;
-  std::size_t alive_ = 0, crossings_ = 0, free_ends_ = 0;
+  std::size_t alive_ = 0, crossings_ = 0, slanted_ = 0, free_ends_ = 0;
   bool has_border_ = false;
   std::vector<Id> loop_of_;            // per vertex, its watched boundary loop or none
   std::vector<std::size_t> loop_ends_; // per watched loop, the live separatrix ends on it

@@ -50,7 +50,8 @@ public:
       if(face_stamp_[index(f)] != stamp_) add_patch(f);
     for(halfedge_descriptor h : sided_) {
       const halfedge_descriptor o = opposite(h, layout_.mesh());
-      if(side_stamp_[hindex(o)] == stamp_) unite(side_of_[hindex(h)], side_of_[hindex(o)]);
+      // (Not across a slanted crossing's edge: the sides along it there belong to other arcs.)
+      if(side_stamp_[hindex(o)] == stamp_ && layout_.second_owner(h) == Layout::none) unite(side_of_[hindex(h)], side_of_[hindex(o)]);
     }
     shortest_.assign(edges_.size(), std::numeric_limits<double>::infinity());
     longest_.assign(edges_.size(), 0);

@@ -6,6 +6,7 @@ QUAD_DOMAINS_add_named_parameter(field_direction_t, field_direction, field_direc
 QUAD_DOMAINS_add_named_parameter(max_moves_t, max_moves, max_moves)
 QUAD_DOMAINS_add_named_parameter(moves_per_cycle_t, moves_per_cycle, moves_per_cycle)
 QUAD_DOMAINS_add_named_parameter(max_class_spread_t, max_class_spread, max_class_spread)
+QUAD_DOMAINS_add_named_parameter(slanted_crossings_t, slanted_crossings, slanted_crossings)
 QUAD_DOMAINS_add_named_parameter(time_limit_t, time_limit, time_limit)
 QUAD_DOMAINS_add_named_parameter(opening_scan_t, opening_scan, opening_scan)
 QUAD_DOMAINS_add_named_parameter(configuration_memory_t, configuration_memory, configuration_memory)
