@@ -70,7 +70,7 @@ struct Cycle_report
   std::size_t cycle;            ///< successful cycles so far
   double energy;                ///< total energy `k * drift + extension` of the current separatrices off the boundary
   std::size_t separatrices;     ///< number of current separatrices off the boundary
-  std::size_t crossings;        ///< crossings of the current separatrices: vertices with two passages
+  std::size_t crossings;        ///< crossings of the current separatrices: vertices with two straight passages, and slanted crossings (edges with two)
   std::size_t patches; ///< from the crossings X and free ends B: P - X - B/2 stays as it is (Euler)
   double seconds;      ///< since the simplification started
   std::size_t openings_tried = 0; ///< in the current scan of opening moves
